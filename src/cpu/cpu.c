@@ -231,6 +231,69 @@ static void __attribute__((noinline)) slow_access(agc_cpu *cpu, uint32_t p, bool
         note_after(cpu, AGC_ACC_WRITE, p);
 }
 
+/* ---- the fast loop's registers ------------------------------------------- */
+
+/* run_fast keeps A, Z and the instruction accounting (MCT, instructions, TC
+ * count) in host registers. Through agc_cpu, every fetch waited for the
+ * previous instruction's store of Z, and most instructions for the store of A
+ * (store-to-load forwarding: a loop-carried delay of several host cycles per
+ * AGC instruction, as long as the rest of a simple instruction). Keeping them
+ * in registers made Luminary099's idle loop ~30 % faster for about the same
+ * host instruction count. The values go back to agc_cpu (hot_out) before
+ * anything that may look at them: a hook, the alarm and restart paths, the
+ * scaler channels, fold_rupt_seen, DV/MP; and are read again after (hot_in),
+ * since a hook may change them. The careful step passes h = NULL and works on
+ * agc_cpu itself; with a NULL constant the helpers below fold away. */
+typedef struct {
+    agc_mct mct;
+    uint64_t instructions, tc_count;
+    uint16_t a, z;
+} hot_regs;
+
+static inline __attribute__((always_inline)) void hot_out(agc_cpu *cpu, const hot_regs *h)
+{
+    if (h) {
+        cpu->a = h->a;
+        cpu->z = h->z;
+        cpu->mct = h->mct;
+        cpu->instructions = h->instructions;
+        cpu->tc_count = h->tc_count;
+    }
+}
+
+static inline __attribute__((always_inline)) void hot_in(const agc_cpu *cpu, hot_regs *h)
+{
+    if (h) {
+        h->a = cpu->a;
+        h->z = cpu->z;
+        h->mct = cpu->mct;
+        h->instructions = cpu->instructions;
+        h->tc_count = cpu->tc_count;
+    }
+}
+
+/* Where Z lives: the fast loop's register or agc_cpu. */
+static inline __attribute__((always_inline)) uint16_t *zreg(agc_cpu *cpu, hot_regs *h)
+{
+    return h ? &h->z : &cpu->z;
+}
+
+/* Where A lives. */
+static inline __attribute__((always_inline)) uint16_t *areg(agc_cpu *cpu, hot_regs *h)
+{
+    return h ? &h->a : &cpu->a;
+}
+
+/* A register operand (0..7) as a 16-bit value, A and Z from where they live. */
+static inline __attribute__((always_inline)) uint16_t reg_get(agc_cpu *cpu, hot_regs *h, unsigned k)
+{
+    if (k == AGC_A)
+        return *areg(cpu, h);
+    if (k == AGC_Z)
+        return agc_se(*zreg(cpu, h) & W15);
+    return reg_read(cpu, k);
+}
+
 /* ---- operand access -------------------------------------------------------- */
 
 static inline __attribute__((always_inline)) uint16_t mem_word(const agc_cpu *cpu, int32_t p)
@@ -240,33 +303,40 @@ static inline __attribute__((always_inline)) uint16_t mem_word(const agc_cpu *cp
 }
 
 /* Reads the operand at address k as a 16-bit value (memory words sign-extended). */
-static inline __attribute__((always_inline)) uint16_t rd(agc_cpu *cpu, unsigned k)
+static inline __attribute__((always_inline)) uint16_t rd(agc_cpu *cpu, hot_regs *h, unsigned k)
 {
     if (k < 8)
-        return reg_read(cpu, k);
+        return reg_get(cpu, h, k);
     int32_t p = phys_of(cpu, k);
     if (unlikely(p < 0))
         return 0;
     if (unlikely(cpu->flags[p])) {
         if (cpu->flags[p] == AGC_F_NEWJOB)
             cpu->nw_armed = false;   /* NEWJOB alone: the night watchman, no call */
-        else
+        else {
+            hot_out(cpu, h);
             slow_access(cpu, (uint32_t)p, false);
+            hot_in(cpu, h);
+        }
     }
     return agc_se(mem_word(cpu, p));
 }
 
 /* Writes a 16-bit value to address k (memory gets it overflow-corrected; fixed
  * memory ignores writes). */
-static inline __attribute__((always_inline)) void wr(agc_cpu *cpu, unsigned k, uint16_t v)
+static inline __attribute__((always_inline)) void wr(agc_cpu *cpu, hot_regs *h, unsigned k, uint16_t v)
 {
     if (k < 8) {
-        /* Q and L inline (the flight programs' XCH Q, TS L); the bank
-         * registers, Z and A through the full switch */
+        /* Q and L inline (the flight programs' XCH Q, TS L), A and Z where
+         * they live; the bank registers through the full switch */
         if (k == AGC_Q)
             cpu->q = v;
         else if (k == AGC_L)
             cpu->l = agc_se(agc_oc(v));
+        else if (k == AGC_Z)
+            *zreg(cpu, h) = agc_oc(v);
+        else if (k == AGC_A)
+            *areg(cpu, h) = v;
         else
             reg_write(cpu, k, v);
         return;
@@ -277,8 +347,11 @@ static inline __attribute__((always_inline)) void wr(agc_cpu *cpu, unsigned k, u
     if (unlikely(cpu->flags[p])) {
         if (cpu->flags[p] == AGC_F_NEWJOB)
             cpu->nw_armed = false;
-        else
+        else {
+            hot_out(cpu, h);
             slow_access(cpu, (uint32_t)p, true);
+            hot_in(cpu, h);
+        }
     }
     uint16_t w = agc_oc(v);
     if (unlikely(k >= AGC_CYR && k <= AGC_EDOP))
@@ -919,7 +992,7 @@ void agc_cpu_dv(agc_cpu *cpu, unsigned k)
         if (neg)
             div16 |= 0100000u;
     } else
-        div16 = rd(cpu, k);
+        div16 = rd(cpu, NULL, k);
     uint16_t d15 = agc_oc(div16);
     int32_t dv = agc_val15(d15);
     int32_t mag_a = av < 0 ? -av : av, mag_l = lv < 0 ? -lv : lv, mag_d = dv < 0 ? -dv : dv;
@@ -952,10 +1025,11 @@ void agc_cpu_dv(agc_cpu *cpu, unsigned k)
     cpu->l = agc_se(agc_word15(neg ? -r : r, neg));
 }
 
-static void do_mp(agc_cpu *cpu, unsigned k)
+/* MP: A,L = A x the operand (its 16-bit value, read by the body). */
+static void do_mp(agc_cpu *cpu, uint16_t operand)
 {
     uint16_t x = agc_oc(cpu->a);
-    uint16_t y = agc_oc(rd(cpu, k));
+    uint16_t y = agc_oc(operand);
     int32_t xv = agc_val15(x), yv = agc_val15(y);
     uint16_t hi, lo;
     if (yv == 0) {
@@ -988,7 +1062,7 @@ static void do_mp(agc_cpu *cpu, unsigned k)
  * mct_table, built from these below; the fast loop's bodies use the constant
  * of their own label, so that the accounting needs no table load). */
 enum {
-    MCT_TC = 1, MCT_CCS = 2, MCT_TCF = 1, MCT_DAS = 3, MCT_LXCH = 2, MCT_INCR = 2, MCT_ADS = 2,
+    MCT_TC = 1, MCT_TC_FIXED = 1, MCT_CCS = 2, MCT_TCF = 1, MCT_DAS = 3, MCT_LXCH = 2, MCT_INCR = 2, MCT_ADS = 2,
     MCT_CA = 2, MCT_CS = 2, MCT_INDEX = 2, MCT_DXCH = 3, MCT_TS = 2, MCT_XCH = 2, MCT_AD = 2,
     MCT_MASK = 2, MCT_IO = 2, MCT_DV = 6, MCT_BZF = 2, MCT_MSU = 2, MCT_QXCH = 2, MCT_AUG = 2,
     MCT_DIM = 2, MCT_DCA = 3, MCT_DCS = 3, MCT_EINDEX = 2, MCT_SU = 2, MCT_BZMF = 2, MCT_MP = 3,
@@ -1025,11 +1099,36 @@ static int report_after(agc_cpu *cpu)
  * after a body that ended with OP_END) skips the INDEX and EXTEND state, which
  * is then known to be absent (cpu_ops.inc). */
 enum { FETCH_OK, FETCH_STOP, FETCH_NONE };   /* decoded / stop before it / no instruction */
-static inline __attribute__((always_inline)) int fetch_decode(agc_cpu *cpu, const bool careful,
-                                                               const bool full, unsigned *instr_p,
-                                                               bool *ext_p)
+
+/* A fetched word with flags: parity alarm, EXEC stop, NEWJOB. Out of line (and
+ * with agc_cpu up to date, see hot_regs): flags on code are rare. */
+static int __attribute__((noinline)) fetch_flagged(agc_cpu *cpu, int32_t fp, uint16_t idx)
 {
-    unsigned zf = cpu->z & 07777u;
+    uint8_t f = cpu->flags[fp];
+    if (f & AGC_F_BAD_PARITY) {
+        agc_cpu_gojam(cpu, AGC_RESTART_PARITY);
+        return FETCH_NONE;
+    }
+    if ((f & (AGC_F_EXEC | AGC_F_UNUSED)) && !cpu->exec_skip && cpu->io.special &&
+        cpu->io.special(cpu->io.ctx, AGC_ACC_EXEC, (uint32_t)fp, cpu->mct)) {
+        /* Stop before executing; the fetch is undone so the next run
+         * fetches the same word again, and passes this flag once. */
+        cpu->exec_skip = true;
+        cpu->index = idx;
+        return FETCH_STOP;
+    }
+    if (f & AGC_F_NEWJOB)
+        cpu->nw_armed = false;
+    return FETCH_OK;
+}
+
+/* careful: the careful step (h = NULL); else the fast loop with its registers h. */
+static inline __attribute__((always_inline)) int fetch_decode(agc_cpu *cpu, hot_regs *h,
+                                                               const bool careful, const bool full,
+                                                               unsigned *instr_p, bool *ext_p)
+{
+    uint16_t *const z = zreg(cpu, h);
+    unsigned zf = *z & 07777u;
     unsigned instr;                 /* 15 bits; unsigned so that the decode stays in 32-bit registers */
     int32_t fp = -1;
     uint16_t idx = 0;               /* the INDEX addend this fetch consumes */
@@ -1042,7 +1141,7 @@ static inline __attribute__((always_inline)) int fetch_decode(agc_cpu *cpu, cons
             fp = (int32_t)(AGC_ERASABLE_WORDS + zf);
             instr = mem_word(cpu, fp);
         } else if (unlikely(zf < 8)) {
-            instr = agc_oc(reg_read(cpu, zf));
+            instr = agc_oc(reg_get(cpu, h, zf));
         } else {
             fp = phys_of(cpu, zf);
             instr = fp < 0 ? 0 : mem_word(cpu, fp);
@@ -1065,24 +1164,14 @@ static inline __attribute__((always_inline)) int fetch_decode(agc_cpu *cpu, cons
     }
 
     if (fp >= 0 && unlikely(cpu->flags[fp])) {
-        uint8_t f = cpu->flags[fp];
-        if (f & AGC_F_BAD_PARITY) {
-            agc_cpu_gojam(cpu, AGC_RESTART_PARITY);
-            return FETCH_NONE;
-        }
-        if ((f & (AGC_F_EXEC | AGC_F_UNUSED)) && !cpu->exec_skip && cpu->io.special &&
-            cpu->io.special(cpu->io.ctx, AGC_ACC_EXEC, (uint32_t)fp, cpu->mct)) {
-            /* Stop before executing; the fetch is undone so the next run
-             * fetches the same word again, and passes this flag once. */
-            cpu->exec_skip = true;
-            cpu->index = idx;
-            return FETCH_STOP;
-        }
-        if (f & AGC_F_NEWJOB)
-            cpu->nw_armed = false;
+        hot_out(cpu, h);
+        int r = fetch_flagged(cpu, fp, idx);
+        hot_in(cpu, h);
+        if (r != FETCH_OK)
+            return r;
     }
 
-    cpu->z = (uint16_t)((cpu->z + 1) & 07777u);
+    *z = (uint16_t)((*z + 1) & 07777u);
     if (full) {
         *ext_p = cpu->extracode;
         cpu->extracode = false;
@@ -1096,7 +1185,7 @@ static inline __attribute__((always_inline)) int fetch_decode(agc_cpu *cpu, cons
  * opcode, quarter code): one entry per index. Parallel tables built from it:
  * op_kind (the careful step's switch) and run_fast's label table. */
 #define OPX_TABLE(X) \
-    X(TC) X(TC) X(TC) X(TC) X(CCS) X(TCF) X(TCF) X(TCF) \
+    X(TC) X(TC_FIXED) X(TC_FIXED) X(TC_FIXED) X(CCS) X(TCF) X(TCF) X(TCF) \
     X(DAS) X(LXCH) X(INCR) X(ADS) X(CA) X(CA) X(CA) X(CA) \
     X(CS) X(CS) X(CS) X(CS) X(INDEX) X(DXCH) X(TS) X(XCH) \
     X(AD) X(AD) X(AD) X(AD) X(MASK) X(MASK) X(MASK) X(MASK) \
@@ -1105,7 +1194,7 @@ static inline __attribute__((always_inline)) int fetch_decode(agc_cpu *cpu, cons
     X(DCS) X(DCS) X(DCS) X(DCS) X(EINDEX) X(EINDEX) X(EINDEX) X(EINDEX) \
     X(SU) X(BZMF) X(BZMF) X(BZMF) X(MP) X(MP) X(MP) X(MP)
 enum op_kind {
-    OPK_TC, OPK_CCS, OPK_TCF, OPK_DAS, OPK_LXCH, OPK_INCR, OPK_ADS, OPK_CA, OPK_CS, OPK_INDEX,
+    OPK_TC, OPK_TC_FIXED, OPK_CCS, OPK_TCF, OPK_DAS, OPK_LXCH, OPK_INCR, OPK_ADS, OPK_CA, OPK_CS, OPK_INDEX,
     OPK_DXCH, OPK_TS, OPK_XCH, OPK_AD, OPK_MASK, OPK_IO, OPK_DV, OPK_BZF, OPK_MSU, OPK_QXCH,
     OPK_AUG, OPK_DIM, OPK_DCA, OPK_DCS, OPK_EINDEX, OPK_SU, OPK_BZMF, OPK_MP,
 };
@@ -1116,11 +1205,22 @@ static const uint8_t op_kind[64] = { OPX_TABLE(OPK_ENTRY) };
 static const uint8_t mct_table[64] = { OPX_TABLE(MCT_ENTRY) };
 #undef MCT_ENTRY
 
+/* The names cpu_ops.inc uses for operands, Z and the write-back of the fast
+ * loop's registers; `hot` is in scope where it is included (NULL in the
+ * careful step). */
+#define RD(k) rd(cpu, hot, (k))
+#define WR(k, v) wr(cpu, hot, (k), (v))
+#define AREG (*areg(cpu, hot))
+#define ZREG (*zreg(cpu, hot))
+#define HOT_OUT() hot_out(cpu, hot)
+#define HOT_IN() hot_in(cpu, hot)
+
 static inline __attribute__((always_inline)) int step_instruction(agc_cpu *cpu, const bool careful)
 {
     unsigned instr;
     bool ext;
-    int fetched = fetch_decode(cpu, careful, true, &instr, &ext);
+    hot_regs *const hot = NULL;             /* the careful step works on agc_cpu */
+    int fetched = fetch_decode(cpu, hot, careful, true, &instr, &ext);
     if (unlikely(fetched != FETCH_OK))
         return fetched == FETCH_STOP;
     unsigned k12 = instr & 07777u, k10 = instr & 01777u;
@@ -1164,24 +1264,31 @@ static inline __attribute__((always_inline)) int step_instruction(agc_cpu *cpu, 
  * the careful step's own (cpu_ops.inc), reached through a label table, and each
  * body ends with its own fetch and dispatch (OP_END), so that the host's branch
  * predictor sees one indirect jump per AGC opcode ("what follows a TC") rather
- * than one for all. Returns 1 when an EXEC flag's hook asked to stop. */
+ * than one for all. Returns 1 when an EXEC flag's hook asked to stop.
+ * No SLP vectorization here: GCC otherwise packs MCT and the instruction count
+ * (hot_regs) into one SSE register and moves it to and fro on every
+ * instruction (+8 % host instructions in Luminary099's idle loop). */
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wpedantic"   /* labels as values (GNU C) */
-static int __attribute__((noinline)) run_fast(agc_cpu *cpu)
+static int __attribute__((noinline, optimize("no-tree-slp-vectorize"))) run_fast(agc_cpu *cpu)
 {
 #define OP_LABEL(name) &&L_##name,
     static const void *const op_label[64] = { OPX_TABLE(OP_LABEL) };
 #undef OP_LABEL
     const bool careful = false;
+    hot_regs regs;
+    hot_regs *const hot = &regs;            /* Z and the accounting in host registers */
     unsigned instr, k12, k10, opx, mct;
     bool ext, tc;
     uint8_t took_bz;
     uint16_t v, t;
     int fetched;
-    /* Fetch, decode and jump to the body; used once here and at every OP_END. */
+    hot_in(cpu, hot);
+    /* Fetch, decode and jump to the body; used once here and at every OP_END.
+     * A stop before the word leaves agc_cpu up to date (fetch_decode). */
 #define FAST_DISPATCH(full)                                                            \
     do {                                                                               \
-        fetched = fetch_decode(cpu, false, full, &instr, &ext);                        \
+        fetched = fetch_decode(cpu, hot, false, full, &instr, &ext);                   \
         if (unlikely(fetched != FETCH_OK)) {                                           \
             if (fetched == FETCH_STOP)                                                 \
                 return 1;                                                              \
@@ -1195,8 +1302,10 @@ static int __attribute__((noinline)) run_fast(agc_cpu *cpu)
         goto *op_label[opx];                                                           \
     } while (0)
 again:
-    if (unlikely(!(cpu->mct < cpu->fast_limit)))
+    if (unlikely(!(regs.mct < cpu->fast_limit))) {
+        hot_out(cpu, hot);
         return 0;
+    }
     FAST_DISPATCH(true);         /* INDEX or EXTEND may be pending from before */
     /* The end of every body: the step's own accounting (as step_instruction's
      * tail without the careful part), then the next instruction or return. */
@@ -1204,11 +1313,12 @@ again:
 #define OP_END_WITH(full)                                                              \
     do {                                                                               \
         (void)took_bz;                                                                 \
-        cpu->tc_count += tc;                                                           \
-        cpu->mct += mct;                                                               \
-        cpu->instructions++;                                                           \
-        if (likely(cpu->mct < cpu->fast_limit))                                        \
+        regs.tc_count += tc;                                                           \
+        regs.mct += mct;                                                               \
+        regs.instructions++;                                                           \
+        if (likely(regs.mct < cpu->fast_limit))                                        \
             FAST_DISPATCH(full);                                                       \
+        hot_out(cpu, hot);                                                             \
         return 0;                                                                      \
     } while (0)
 #define OP_END OP_END_WITH(false)
@@ -1302,7 +1412,7 @@ agc_stop agc_cpu_run(agc_cpu *cpu, agc_mct until)
     }
 }
 
-agc_stop agc_cpu_step(agc_cpu *cpu)
+static agc_stop step_once(agc_cpu *cpu)
 {
     for (int guard = 0; guard < 4; guard++) {
         while (cpu->mct >= cpu->next_event)
@@ -1322,6 +1432,18 @@ agc_stop agc_cpu_step(agc_cpu *cpu)
         /* an interrupt entry or restart: go on to the first instruction there */
     }
     return AGC_STOP_TIME;
+}
+
+agc_stop agc_cpu_step(agc_cpu *cpu)
+{
+    agc_stop why = step_once(cpu);
+    /* A pulse queued during the instruction (a sensor hook's) made next_event
+     * the MCT at which the instruction began; a run leaves it at the MCT after
+     * (run_end). Both mean "due now"; the later one keeps stepped and run
+     * states identical (tests/cpu test_hooks_see_run_as_step). */
+    if (cpu->pulse_count)
+        cpu->next_event = cpu->mct;
+    return why;
 }
 
 void agc_cpu_request_stop(agc_cpu *cpu)

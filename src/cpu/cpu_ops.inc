@@ -13,6 +13,14 @@
  * the fast loop's plain fetch takes both as absent, which every other body
  * guarantees (the fetch before it consumed them).
  *
+ * Operands go through RD(k) / WR(k, v), A and Z through AREG and ZREG, never
+ * cpu->a or cpu->z: the fast loop keeps A, Z, the MCT count and the
+ * instruction counts in host registers (cpu.c, hot_regs). A body that calls
+ * something out of line that may look at agc_cpu (a hook, fold_rupt_seen,
+ * DV/MP, the channels) brackets it with HOT_OUT() / HOT_IN(), and between
+ * them uses cpu->a and cpu->z. L, Q and the rest stay in agc_cpu (keeping L
+ * and Q in registers too measured no faster).
+ *
  * Sources and semantics: see the comments at the top of cpu.c.
  */
 OP(TC)                                 /* TC K */
@@ -25,107 +33,114 @@ OP(TC)                                 /* TC K */
             OP_END_FULL;
         } else {
             if (k12 != AGC_Q)                         /* TC Q (RETURN) keeps Q */
-                cpu->q = cpu->z;
-            cpu->z = (uint16_t)k12;
+                cpu->q = ZREG;
+            ZREG = (uint16_t)k12;
             tc = true;
         }
         if ((k12 == 3 || k12 == 4) && cpu->took_bz)
             tc = true;   /* INHINT/RELINT after a branching BZF/BZMF: TC0 transient */
         OP_END;
+OP(TC_FIXED)                   /* TC K, K in fixed memory (quarter codes 1-3) */
+        /* none of the special cases above has an address this high */
+        cpu->q = ZREG;
+        ZREG = (uint16_t)k12;
+        tc = true;
+        OP_END;
 OP(CCS)                                         /* CCS K */
-        v = rd(cpu, k10);
+        v = RD(k10);
         t = (v & 0100000u) ? (uint16_t)~v : v;       /* |K| (16-bit) */
-        cpu->a = t > 1 ? (uint16_t)(t - 1) : 0;       /* diminished absolute value */
+        AREG = t > 1 ? (uint16_t)(t - 1) : 0;       /* diminished absolute value */
         if (k10 < 3 && agc_ovf(v))
-            cpu->z = (uint16_t)(cpu->z + ((v & 0100000u) ? 2 : 0));
+            ZREG = (uint16_t)(ZREG + ((v & 0100000u) ? 2 : 0));
         else {
             uint16_t w = agc_oc(v);
-            if (w == 0) cpu->z = (uint16_t)(cpu->z + 1);
-            else if (w == MINUS0_15) cpu->z = (uint16_t)(cpu->z + 3);
-            else if (w & 040000u) cpu->z = (uint16_t)(cpu->z + 2);
+            if (w == 0) ZREG = (uint16_t)(ZREG + 1);
+            else if (w == MINUS0_15) ZREG = (uint16_t)(ZREG + 3);
+            else if (w & 040000u) ZREG = (uint16_t)(ZREG + 2);
         }
         restore(cpu, k10);
         OP_END;
 OP(TCF)                                 /* TCF K */
-        cpu->z = (uint16_t)k12;
+        ZREG = (uint16_t)k12;
         tc = true;
         OP_END;
 OP(DAS) {                                       /* DAS K (DDOUBL = DAS A) */
         unsigned km = (k10 - 1) & 01777u;
-        uint16_t lsw = agc_add16(cpu->l, rd(cpu, k10));
-        uint16_t msw = agc_add16(cpu->a, rd(cpu, km));
+        uint16_t lsw = agc_add16(cpu->l, RD(k10));
+        uint16_t msw = agc_add16(AREG, RD(km));
         if ((lsw & 0140000u) == 0040000u)
             msw = agc_add16(msw, 1);
         else if ((lsw & 0140000u) == 0100000u)
             msw = agc_add16(msw, 0177776u);
-        cpu->a = agc_ovf_word(msw);                   /* A: the overflow, L: +0 */
+        AREG = agc_ovf_word(msw);                   /* A: the overflow, L: +0 */
         cpu->l = 0;
-        wr(cpu, k10, agc_se(agc_oc(lsw)));
-        wr(cpu, km, msw);
+        WR(k10, agc_se(agc_oc(lsw)));
+        WR(km, msw);
         OP_END;
     }
 OP(LXCH)                                         /* LXCH K (ZL = LXCH 7) */
         if (k10 == AGC_L)
             OP_END;
-        v = rd(cpu, k10);
-        wr(cpu, k10, cpu->l);
+        v = RD(k10);
+        WR(k10, cpu->l);
         cpu->l = agc_se(agc_oc(v));
         OP_END;
 OP(INCR)                                         /* INCR K */
-        v = agc_add16(rd(cpu, k10), 1);
-        wr(cpu, k10, v);
+        v = agc_add16(RD(k10), 1);
+        WR(k10, v);
         if (k10 >= 3)
             instr_counter_overflow(cpu, k10, v);
         OP_END;
 OP(ADS)                                         /* ADS K */
-        cpu->a = agc_add16(cpu->a, rd(cpu, k10));
-        wr(cpu, k10, cpu->a);
+        AREG = agc_add16(AREG, RD(k10));
+        WR(k10, AREG);
         OP_END;
 OP(CA)                                 /* CA K (NOOP = CA A) */
-        cpu->a = rd(cpu, k12);
+        AREG = RD(k12);
         restore(cpu, k12);
         OP_END;
 OP(CS)                                 /* CS K (COM = CS A) */
-        cpu->a = (uint16_t)~rd(cpu, k12);
+        AREG = (uint16_t)~RD(k12);
         restore(cpu, k12);
         tc = true;                                    /* TC0 transient */
         OP_END;
 OP(INDEX)                                         /* INDEX K / RESUME */
         if (k10 == AGC_BRUPT) {
-            cpu->z = (uint16_t)((cpu->erasable[AGC_ZRUPT] - 1u) & W15);
+            ZREG = (uint16_t)((cpu->erasable[AGC_ZRUPT] - 1u) & W15);
             cpu->subst = true;
+            HOT_OUT();                  /* fold_rupt_seen counts instructions */
             fold_rupt_seen(cpu);        /* RESUME itself counts as outside */
             cpu->in_rupt = false;
             if (!careful)
                 cpu->fast_limit = 0;                  /* the next fetch needs care */
         } else
-            cpu->index = agc_oc(rd(cpu, k10));
+            cpu->index = agc_oc(RD(k10));
         OP_END_FULL;
 OP(DXCH) {                                       /* DXCH K (DTCF, DTCB) */
         unsigned km = (k10 - 1) & 01777u;
-        v = rd(cpu, k10);
-        wr(cpu, k10, cpu->l);
+        v = RD(k10);
+        WR(k10, cpu->l);
         cpu->l = agc_se(agc_oc(v));
-        v = rd(cpu, km);
-        wr(cpu, km, cpu->a);
-        cpu->a = v;
+        v = RD(km);
+        WR(km, AREG);
+        AREG = v;
         tc = true;
         OP_END;
     }
 OP(TS)                                         /* TS K (OVSK, TCAA) */
         tc = true;
         if (k10 == AGC_A) {
-            if (agc_ovf(cpu->a))
-                cpu->z = (uint16_t)(cpu->z + 1);
+            if (agc_ovf(AREG))
+                ZREG = (uint16_t)(ZREG + 1);
         } else if (k10 == AGC_Z) {
-            cpu->z = cpu->a & W15;
-            if (agc_ovf(cpu->a))
-                cpu->a = agc_ovf_word(cpu->a);
+            ZREG = AREG & W15;
+            if (agc_ovf(AREG))
+                AREG = agc_ovf_word(AREG);
         } else {
-            wr(cpu, k10, cpu->a);
-            if (agc_ovf(cpu->a)) {
-                cpu->a = agc_ovf_word(cpu->a);
-                cpu->z = (uint16_t)(cpu->z + 1);
+            WR(k10, AREG);
+            if (agc_ovf(AREG)) {
+                AREG = agc_ovf_word(AREG);
+                ZREG = (uint16_t)(ZREG + 1);
             }
         }
         OP_END;
@@ -133,25 +148,26 @@ OP(XCH)                                         /* XCH K */
         tc = true;
         if (k10 == AGC_A)
             OP_END;
-        v = rd(cpu, k10);
-        wr(cpu, k10, cpu->a);
-        cpu->a = v;
+        v = RD(k10);
+        WR(k10, AREG);
+        AREG = v;
         OP_END;
 OP(AD)                                 /* AD K (DOUBLE = AD A) */
-        cpu->a = agc_add16(cpu->a, rd(cpu, k12));
+        AREG = agc_add16(AREG, RD(k12));
         restore(cpu, k12);
         OP_END;
 OP(MASK)                                 /* MASK K */
         if (k12 < 3)
-            cpu->a &= rd(cpu, k12);
+            AREG &= RD(k12);
         else
-            cpu->a = agc_se(agc_oc(cpu->a) & agc_oc(rd(cpu, k12)));
+            AREG = agc_se(agc_oc(AREG) & agc_oc(RD(k12)));
         OP_END;
 
     /* ---- extracodes ---- */
 OP(IO) {                               /* I/O channel instructions */
         unsigned ch = instr & 0777u, pc = (instr >> 9) & 7u;
         bool lq = (ch == 1 || ch == 2);
+        HOT_OUT();          /* the channel hooks and the scaler channels see agc_cpu */
         switch (pc) {
         case 0:                                       /* READ */
             v = chan_read(cpu, ch);
@@ -195,14 +211,17 @@ OP(IO) {                               /* I/O channel instructions */
             break;
         }
         }
+        HOT_IN();
         OP_END;
     }
 OP(DV)                                         /* DV K */
+        HOT_OUT();
         agc_cpu_dv(cpu, k10);
+        HOT_IN();
         OP_END;
 OP(BZF)                                 /* BZF K */
-        if (cpu->a == 0 || cpu->a == W16) {
-            cpu->z = (uint16_t)k12;
+        if (AREG == 0 || AREG == W16) {
+            ZREG = (uint16_t)k12;
             mct = 1;
             took_bz = 1;
             if (!careful) {
@@ -214,67 +233,67 @@ OP(BZF)                                 /* BZF K */
 OP(MSU) {                                       /* MSU K */
         uint32_t d;
         if (k10 < 3)
-            d = (uint32_t)cpu->a + (uint16_t)~rd(cpu, k10) + 1u;
+            d = (uint32_t)AREG + (uint16_t)~RD(k10) + 1u;
         else
-            d = (uint32_t)agc_oc(cpu->a) + (~agc_oc(rd(cpu, k10)) & W15) + 1u;
+            d = (uint32_t)agc_oc(AREG) + (~agc_oc(RD(k10)) & W15) + 1u;
         /* Two's-complement difference; a negative result (bit 15) is
          * sign-extended and made ones' complement by subtracting 1. */
         if (d & 040000u) {
             d |= 0100000u;
             d--;
         }
-        cpu->a = (k10 == AGC_Q) ? (uint16_t)(d & W16) : agc_se((uint16_t)(d & W15));
+        AREG = (k10 == AGC_Q) ? (uint16_t)(d & W16) : agc_se((uint16_t)(d & W15));
         restore(cpu, k10);
         OP_END;
     }
 OP(QXCH)                                         /* QXCH K (ZQ = QXCH 7) */
         if (k10 == AGC_Q)
             OP_END;
-        v = rd(cpu, k10);
-        wr(cpu, k10, cpu->q);
+        v = RD(k10);
+        WR(k10, cpu->q);
         cpu->q = v;
         OP_END;
 OP(AUG)                                         /* AUG K */
-        v = rd(cpu, k10);
+        v = RD(k10);
         v = agc_add16(v, (v & 0100000u) ? 0177776u : 1u);
-        wr(cpu, k10, v);
+        WR(k10, v);
         if (k10 >= 3)
             instr_counter_overflow(cpu, k10, v);
         OP_END;
 OP(DIM)                                         /* DIM K */
-        v = rd(cpu, k10);
+        v = RD(k10);
         if (v != 0 && v != W16) {
             v = agc_add16(v, (v & 0100000u) ? 1u : 0177776u);
-            wr(cpu, k10, v);
+            WR(k10, v);
         }
         OP_END;
 OP(DCA) {                               /* DCA K */
         unsigned km = (k12 - 1) & 07777u;
-        cpu->l = agc_se(agc_oc(rd(cpu, k12)));
+        cpu->l = agc_se(agc_oc(RD(k12)));
         restore(cpu, k12);
-        cpu->a = rd(cpu, km);
+        AREG = RD(km);
         restore(cpu, km);
         OP_END;
     }
 OP(DCS) {                               /* DCS K (DCOM = DCS A) */
         unsigned km = (k12 - 1) & 07777u;
-        cpu->l = agc_se(agc_oc((uint16_t)~rd(cpu, k12)));
+        cpu->l = agc_se(agc_oc((uint16_t)~RD(k12)));
         restore(cpu, k12);
-        cpu->a = (uint16_t)~rd(cpu, km);
+        AREG = (uint16_t)~RD(km);
         restore(cpu, km);
         OP_END;
     }
 OP(EINDEX)                                 /* INDEX K (extended) */
-        cpu->index = agc_oc(rd(cpu, k12));
+        cpu->index = agc_oc(RD(k12));
         cpu->extracode = true;                        /* the next one is extracode too */
         OP_END_FULL;
 OP(SU)                                         /* SU K */
-        cpu->a = agc_add16(cpu->a, (uint16_t)~rd(cpu, k10));
+        AREG = agc_add16(AREG, (uint16_t)~RD(k10));
         restore(cpu, k10);
         OP_END;
 OP(BZMF)                                 /* BZMF K */
-        if (cpu->a == 0 || (cpu->a & 0100000u)) {
-            cpu->z = (uint16_t)k12;
+        if (AREG == 0 || (AREG & 0100000u)) {
+            ZREG = (uint16_t)k12;
             mct = 1;
             took_bz = 2;
             if (!careful) {
@@ -284,5 +303,8 @@ OP(BZMF)                                 /* BZMF K */
         }
         OP_END;
 OP(MP)                                          /* MP K (SQUARE = MP A) */
-        do_mp(cpu, k12);
+        v = RD(k12);
+        HOT_OUT();
+        do_mp(cpu, v);
+        HOT_IN();
         OP_END;

@@ -891,6 +891,79 @@ static void test_run_equals_steps(void **s)
     assert_memory_equal(&other, &cpu, sizeof cpu);
 }
 
+/* What a hook sees of the machine at each call, folded into a hash. */
+typedef struct {
+    const agc_cpu *cpu;
+    uint64_t hash;
+    unsigned calls;
+} hook_view;
+
+static void view_note(void *ctx, uint64_t what, uint64_t where, agc_mct when)
+{
+    hook_view *hv = ctx;
+    const agc_cpu *c = hv->cpu;
+    uint64_t v[] = { what, where, when, c->mct, c->instructions, c->tc_count, c->a, c->l, c->q,
+                     c->z, c->counter_cycles };
+    for (unsigned i = 0; i < sizeof v / sizeof v[0]; i++)
+        hv->hash = (hv->hash ^ v[i]) * 0x100000001b3ull;
+    hv->calls++;
+}
+static void view_sensor(void *ctx, bool is_channel, uint32_t where, agc_mct when)
+{
+    view_note(ctx, 1 + is_channel, where, when);
+    /* as the communicator does: the environment answers with counter pulses */
+    agc_cpu_pulse((agc_cpu *)((hook_view *)ctx)->cpu, AGC_CDUX, AGC_PINC);
+}
+static void view_channel(void *ctx, unsigned ch, uint16_t old, uint16_t now, agc_mct when)
+{
+    view_note(ctx, 3, (uint64_t)ch << 32 | (uint64_t)old << 16 | now, when);
+}
+static bool view_special(void *ctx, enum agc_access kind, uint32_t where, agc_mct when)
+{
+    view_note(ctx, 4 + kind, where, when);
+    return false;
+}
+
+static void test_hooks_see_run_as_step(void **s)
+{
+    (void)s;
+    /* The fast loop keeps A, Z and the counts in host registers and writes them
+     * back before each hook: every hook sees, at every call, the same A, L, Q,
+     * Z, MCT and counts whether the program runs or is stepped. Sensor reads
+     * (which queue pulses), flagged writes, channel writes, the scaler
+     * channel, MP, DV, TC to fixed memory and DOWNRUPTs. */
+    static agc_cpu other;
+    PROG(TCF(04100));                   /* past the interrupt vectors (RESUME) */
+    static const uint16_t prog[] = { CA(06000), AD(AGC_CDUX), TS(X), EXTEND, WRITE(010), EXTEND,
+        READ(3), EXTEND, MP(06001), XCH(Y), EXTEND, DV(X), CA(Y), CA(067) /* NEWJOB */,
+        /*04116*/ TC(04120), TCF(04100), /*04120*/ TCF(04100) };
+    memcpy(&cpu.fixed[2 * 1024 + 0100], prog, sizeof prog);
+    konst(06000, 012345); konst(06001, 030000);
+    cpu.downrupt_enabled = true;
+    cpu.io.sensor_read = view_sensor;
+    cpu.io.channel_written = view_channel;
+    cpu.io.special = view_special;
+    agc_cpu_set_flags(&cpu, AGC_CDUX, AGC_F_SENSOR, true);
+    agc_cpu_set_flags(&cpu, Y, AGC_F_WRITE, true);
+    memcpy(&other, &cpu, sizeof cpu);
+    hook_view run_view = { &cpu, 1, 0 }, step_view = { &other, 1, 0 };
+    cpu.io.ctx = &run_view;
+    other.io.ctx = &step_view;
+    /* (bounded loops: a machine that loses its clock must fail, not hang) */
+    for (int chunk = 0, stops = 0; chunk < 20 && stops < 100000; chunk++)
+        while (agc_cpu_run(&cpu, 2000u * (chunk + 1)) == AGC_STOP_SPECIAL && ++stops < 100000)
+            ;
+    for (long n = 0; other.instructions < cpu.instructions && n < 1000000; n++)
+        agc_cpu_step(&other);
+    assert_int_equal(other.mct, cpu.mct);
+    assert_true(run_view.calls > 3000);
+    assert_int_equal(cpu.restarts, 0);
+    assert_int_equal(step_view.calls, run_view.calls);
+    assert_true(step_view.hash == run_view.hash);
+    other.io.ctx = cpu.io.ctx;
+    assert_memory_equal(&other, &cpu, sizeof cpu);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -928,6 +1001,7 @@ int main(void)
         cmocka_unit_test(test_channel_names),
         cmocka_unit_test(test_standby),
         cmocka_unit_test(test_run_equals_steps),
+        cmocka_unit_test(test_hooks_see_run_as_step),
         cmocka_unit_test(test_watch_flags),
         cmocka_unit_test(test_dv_matches_divide_loop),
         cmocka_unit_test(test_gyro_drive_rate),
