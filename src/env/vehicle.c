@@ -661,6 +661,43 @@ fail:
     return agdb_fail(e, "vehicle: cannot set up CVODE");
 }
 
+/* The CVODE workspace is kept from one advance to the next: the program's
+ * every sensor read advances the vehicle, and setting the workspace up and
+ * freeing it each time was ~17 % of a scenario run's host instructions. Every
+ * segment still begins with CVodeReInit, as it always did, so no integration
+ * depends on what the workspace did before (checked: the default run's
+ * downlink and truth logs are byte-identical). One workspace per process
+ * (agdb has no threads; fit workers are processes); a vehicle with another
+ * state size sets it up anew. */
+static cv_work cv_cache;
+static int cv_cache_n;
+
+static void cv_cache_free(void)
+{
+    cv_work_free(&cv_cache);
+    cv_cache_n = 0;
+}
+
+static cv_work *cv_work_get(agdb_vehicle *v, seg_ctx *c, agdb_err *e)
+{
+    static bool registered;
+    int n = Y_COUNT(v->p.n_tanks);
+    if (cv_cache_n != n) {
+        if (!registered) {
+            atexit(cv_cache_free);
+            registered = true;
+        }
+        cv_cache_free();
+        if (cv_work_init(&cv_cache, v, c, e) < 0)
+            return NULL;
+        cv_cache_n = n;
+    }
+    /* this advance's context (a local of agdb_vehicle_advance) */
+    CVodeSetErrHandlerFn(cv_cache.cv, cv_err, c);
+    CVodeSetUserData(cv_cache.cv, c);
+    return &cv_cache;
+}
+
 int agdb_vehicle_advance(agdb_vehicle *v, double t_to, agdb_err *e)
 {
     agdb_vehicle_state *s = &v->s;
@@ -671,8 +708,8 @@ int agdb_vehicle_advance(agdb_vehicle *v, double t_to, agdb_err *e)
     if (t_to == s->t)
         return 0;
     seg_ctx c = {.v = v};
-    cv_work w;
-    if (cv_work_init(&w, v, &c, e) < 0)
+    cv_work *w = cv_work_get(v, &c, e);
+    if (!w)
         return -1;
     int rc = 0;
     while (s->t < t_to) {
@@ -707,28 +744,27 @@ int agdb_vehicle_advance(agdb_vehicle *v, double t_to, agdb_err *e)
                 c.grate[a] = p->dps.present
                                  ? agdb_dps_gimbal_rate(&p->dps, s->trim_drive[a], s->gimbal[a])
                                  : 0.0;
-            pack(v, N_VGetArrayPointer(w.y));
+            pack(v, N_VGetArrayPointer(w->y));
             sunrealtype tret;
-            int f = CVodeReInit(w.cv, s->t, w.y);
+            int f = CVodeReInit(w->cv, s->t, w->y);
             if (f == CV_SUCCESS)
-                f = CVodeSetStopTime(w.cv, t_next);
+                f = CVodeSetStopTime(w->cv, t_next);
             if (f == CV_SUCCESS)
-                f = CVode(w.cv, t_next, w.y, &tret, CV_NORMAL);
+                f = CVode(w->cv, t_next, w->y, &tret, CV_NORMAL);
             if (f < 0) {
                 rc = agdb_fail(e, "vehicle: integration failed at t = %.6f s: %s", s->t, c.errmsg);
                 break;
             }
             long nst = 0;
-            CVodeGetNumSteps(w.cv, &nst);
+            CVodeGetNumSteps(w->cv, &nst);
             s->n_steps += (uint64_t)nst;
-            unpack(v, N_VGetArrayPointer(w.y));
+            unpack(v, N_VGetArrayPointer(w->y));
             s->n_segments++;
         }
         s->t = t_next;
         end_segment(v);
         apply_due(v, s->t);
     }
-    cv_work_free(&w);
     return rc;
 }
 
