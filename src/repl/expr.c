@@ -589,9 +589,9 @@ int agdb_parse_location(const agdb_expr_ctx *c, const char *text, uint32_t *phys
                             (long long)v.i);
         return 0;
     }
-    /* BANK,ADDR forms */
+    /* BANK,ADDR forms (not a symbol's own name: Luminary has L,PVT-CG) */
     char *comma = strchr(buf, ',');
-    if (comma) {
+    if (comma && !(c->syms && agdb_symtab_find(c->syms, buf))) {
         *comma = 0;
         const char *b = buf, *a = comma + 1;
         while (*a == ' ')
@@ -700,9 +700,24 @@ int agdb_parse_location(const agdb_expr_ctx *c, const char *text, uint32_t *phys
                         sugg[0], k > 1 ? ", " : "", k > 1 ? sugg[1] : "", k > 2 ? ", " : "",
                         k > 2 ? sugg[2] : "");
     }
-    if (s->phys == AGDB_NO_PHYS)
+    if (s->phys == AGDB_NO_PHYS) {
+        /* EQUALS to a number (Luminary's TIME1 EQUALS 25, PIPAX EQUALS 37): the
+         * assembler cannot tell an address from a constant; asked for a
+         * location, it is the address, as the program's CA TIME1 reads it. In
+         * unswitched memory only: a switched one would depend on the banks at
+         * the time of the command. */
+        long a = (long)s->value + offset;
+        if (s->kind == AGDB_SYM_CONSTANT && a >= 0 && (a < 01400 || (a >= 04000 && a <= 07777))) {
+            *phys = a < 01400 ? (uint32_t)a : (uint32_t)(AGC_ERASABLE_WORDS + a);
+            return 0;
+        }
+        if (s->kind == AGDB_SYM_CONSTANT && a >= 01400 && a < 04000)
+            return loc_fail(col, 1, e,
+                            "column 1: \"%s\" is the number %04lo, a switched address: give its "
+                            "bank (as in %s%04lo)", name, a, a < 02000 ? "E3," : "22,", a);
         return loc_fail(col, 1, e, "column 1: \"%s\" is a constant (%o), not a location", name,
                         (unsigned)s->value);
+    }
     long p = (long)s->phys + offset;
     if (p < 0 || p >= AGC_PHYS_WORDS)
         return loc_fail(col, 1, e, "column 1: %s is outside memory", buf);

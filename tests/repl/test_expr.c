@@ -16,7 +16,7 @@
 
 static agdb_sim *sim;
 static agdb_symtab tab;
-static agdb_symbol syms[4];
+static agdb_symbol syms[8];
 static agdb_expr_ctx ctx;
 
 static int setup(void **state)
@@ -27,22 +27,28 @@ static int setup(void **state)
     agdb_sim_power_on(sim);
     /* A hand-made symbol table, sorted by name as agdb/symbols.h requires. */
     memset(syms, 0, sizeof syms);
-    strcpy(syms[0].name, "COUNT");
-    syms[0].kind = AGDB_SYM_ERASABLE;
-    syms[0].phys = 061;
-    strcpy(syms[1].name, "DELV");
-    syms[1].kind = AGDB_SYM_ERASABLE;
-    syms[1].phys = agc_phys_erasable(3, 020); /* E3,1420 */
-    strcpy(syms[2].name, "LOOP");
-    syms[2].kind = AGDB_SYM_FIXED;
-    syms[2].phys = agc_phys_fixed(2, 054);    /* 4054 */
-    strcpy(syms[3].name, "MYCONST");
-    syms[3].kind = AGDB_SYM_CONSTANT;
-    syms[3].phys = AGDB_NO_PHYS;
-    syms[3].value = 5;
+    static const struct { const char *name; enum agdb_sym_kind kind; uint32_t phys; int32_t value; } def[] = {
+        { "BIGCONST", AGDB_SYM_CONSTANT, AGDB_NO_PHYS, 012345 },
+        { "COUNT", AGDB_SYM_ERASABLE, 061, 061 },
+        { "DELV", AGDB_SYM_ERASABLE, 3 * 0400 + 020, 01420 },        /* E3,1420 */
+        { "L,PVT-CG", AGDB_SYM_ERASABLE, 5 * 0400 + 0100, 01500 },   /* a name with a comma */
+        { "LOOP", AGDB_SYM_FIXED, 2048 + 2 * 02000 + 054, 04054 },   /* 4054 */
+        { "MYCONST", AGDB_SYM_CONSTANT, AGDB_NO_PHYS, 5 },
+        { "PIPAX", AGDB_SYM_CONSTANT, AGDB_NO_PHYS, 037 },            /* PIPAX EQUALS 37 */
+        { "SWCONST", AGDB_SYM_CONSTANT, AGDB_NO_PHYS, 01500 },
+    };
+    _Static_assert(sizeof def / sizeof def[0] == sizeof syms / sizeof syms[0], "one entry each");
+    for (unsigned i = 0; i < sizeof def / sizeof def[0]; i++) {
+        strcpy(syms[i].name, def[i].name);
+        syms[i].kind = def[i].kind;
+        syms[i].phys = def[i].phys;
+        syms[i].value = def[i].value;
+    }
+    assert_int_equal(syms[2].phys, agc_phys_erasable(3, 020));
+    assert_int_equal(syms[4].phys, agc_phys_fixed(2, 054));
     memset(&tab, 0, sizeof tab);
     tab.syms = syms;
-    tab.n_syms = 4;
+    tab.n_syms = sizeof syms / sizeof syms[0];
     ctx = (agdb_expr_ctx){ sim, &tab };
     return 0;
 }
@@ -203,7 +209,14 @@ static void test_locations(void **state)
     assert_int_equal(loc_fail("E3,1300"), 4);
     assert_int_equal(loc_fail("44,2000"), 1);
     assert_int_equal(loc_fail("27,4000"), 4);
-    assert_int_equal(loc_fail("MYCONST"), 1);
+    /* EQUALS to a number names an address when a location is asked for
+     * (Luminary's TIME1 EQUALS 25, PIPAX EQUALS 37), in unswitched memory only */
+    assert_int_equal(loc("PIPAX"), 037);
+    assert_int_equal(loc("PIPAX +2"), 041);
+    assert_int_equal(loc("MYCONST"), 5);
+    assert_int_equal(loc("L,PVT-CG"), 5 * 0400 + 0100);
+    assert_int_equal(loc_fail("SWCONST"), 1);                  /* 1500: which bank? */
+    assert_int_equal(loc_fail("BIGCONST"), 1);                 /* not an address */
     assert_int_equal(loc_fail("NOSUCH"), 1);
     assert_int_equal(loc_fail("10000"), 1);
 }
