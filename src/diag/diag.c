@@ -307,6 +307,7 @@ bool agdb_diag_on_access(agdb_diag *d, agc_cpu *cpu, enum agc_access kind, uint3
     /* Resuming from a stop at a breakpoint: its own instruction runs once. */
     if (d->stepping_over && kind == AGC_ACC_EXEC && where == d->step_over_phys) {
         d->stepping_over = false;
+        d->step_over_phys = 0;
         return false;
     }
     bool stop = false;

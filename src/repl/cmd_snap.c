@@ -58,6 +58,7 @@ static agc_stop runner_step(void *ctx, agdb_sim *s)
     }
     agc_stop st = agdb_sim_step(s);
     s->diag.stepping_over = false;
+    s->diag.step_over_phys = 0;     /* canonical: nothing left of the step-over */
     return st;
 }
 

@@ -519,6 +519,7 @@ static int run_loop(agdb_repl *r, agc_mct until, uint64_t max_instr, const char 
                 trace_line(r);
             s = agdb_sim_step(sim);
             sim->diag.stepping_over = false;
+            sim->diag.step_over_phys = 0;   /* canonical: nothing left of the step-over */
         } else if (step_mode) {
             if (r->trace_on)
                 trace_line(r);

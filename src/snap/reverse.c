@@ -34,6 +34,7 @@ typedef struct hit_rec {
     agdb_pos pos;
     unsigned n;
     agdb_hit h[AGDB_MAX_HITS];
+    bool exec_stop;   /* a stop before a word ran (the cpu's exec_skip was set) */
 } hit_rec;
 
 typedef struct hit_list {
@@ -62,6 +63,7 @@ static void hit_add(hit_list *h, const agdb_sim *sim)
         hit_rec *r = &h->v[h->n - 1];
         for (unsigned i = 0; i < nd && r->n < AGDB_MAX_HITS; i++)
             r->h[r->n++] = sim->diag.hits[i];
+        r->exec_stop |= sim->cpu.exec_skip;
         return;
     }
     if (h->n == h->cap) {
@@ -77,6 +79,7 @@ static void hit_add(hit_list *h, const agdb_sim *sim)
     r->pos = p;
     r->n = nd;
     memcpy(r->h, sim->diag.hits, nd * sizeof r->h[0]);
+    r->exec_stop = sim->cpu.exec_skip;
 }
 
 
@@ -225,6 +228,12 @@ static int op_end(op *o, int rc, agdb_reverse_result *res, enum agdb_reverse_sto
         if (o->stop_hits) {
             o->sim->diag.n_hits = o->stop_hits->n;
             memcpy(o->sim->diag.hits, o->stop_hits->h, sizeof o->sim->diag.hits);
+            /* A breakpoint stop happens at the fetch, before the word runs, and
+             * leaves the cpu to pass that flag once on the next run: land as
+             * the forward stop did, so that the two states are the same
+             * (tests/snap test_reverse_continue compares them). */
+            if (o->stop_hits->exec_stop)
+                o->sim->cpu.exec_skip = true;
         }
         if (res) {
             memset(res, 0, sizeof *res);

@@ -210,9 +210,14 @@ static void test_reverse_continue(void **state)
     agdb_ring *ring = small_ring();
     set_bp(s, &h, PRG_T3_INCR);
     h.log = true;
+    /* the rewound part of the state at each forward stop */
+    static uint64_t stop_hash[4096];
+    unsigned n_stops = 0;
     while (s->cpu.mct < T_END / 2)
-        agdb_ring_run(ring, s, T_END / 2); /* stops at each T3RUPT: go on */
+        if (agdb_ring_run(ring, s, T_END / 2) == AGC_STOP_SPECIAL && n_stops < 4096)
+            stop_hash[n_stops++] = agdb_snap_dynamic_hash(s); /* stops at each T3RUPT: go on */
     unsigned n = h.n_hits;
+    assert_int_equal(n_stops, n);
     assert_in_range(n, 10, 14);
     step_n(s, ring, 50);
     h.log = false;
@@ -230,6 +235,10 @@ static void test_reverse_continue(void **state)
         assert_int_equal(phys, prg_phys(PRG_T3_INCR));
         /* about to count this interrupt: the count is one less each time back */
         assert_int_equal(s->cpu.erasable[PRG_RUPTS], rupts - 1 - k);
+        /* and the state is the one the forward run stopped in (also the cpu's
+         * "pass this breakpoint once" mark, so that continuing goes on) */
+        assert_true(s->cpu.exec_skip);
+        assert_true(agdb_snap_dynamic_hash(s) == stop_hash[n - 1 - k]);
     }
     /* the breakpoint survives rewinding (flags are not history) */
     assert_true(s->cpu.flags[prg_phys(PRG_T3_INCR)] & AGC_F_EXEC);
