@@ -53,8 +53,8 @@
 # The signs are the vehicle's: jets 5 (3U, aft-right quad) and 14 (1D,
 # forward-left quad) push on the quad 1-3 diagonal and so turn the vehicle
 # about the quad 2-4 diagonal, +Q+R (scenarios/data/lm.yaml quad layout).
-# Luminary099's docked COEFFQ = -.7071 (AOSTASK_AND_AOSJOB) reads as
-# U = R - Q instead; the program follows the vehicle it flies (README.txt).
+# Luminary099 agrees: ROT-TOUV (p. 1457) puts U = -COEFFQ.Q + COEFFR.R in A,
+# docked COEFFQ = -.7071 and COEFFR = .7071 (AOSTASK_AND_AOSJOB p. 1495).
 #
 # JET OFF-TIMES.  All jets wanted this cycle are turned on at once; TIME6
 # (1/1600 s, counts down, T6RUPT at zero when enabled by channel 13 bit 15,
