@@ -23,7 +23,10 @@ int agdb_fail(agdb_err *e, const char *fmt, ...) __attribute__((format(printf, 2
 int agdb_vfail(agdb_err *e, const char *fmt, va_list ap);
 
 /* Reads a whole file. On success *data is malloc'ed (NUL-terminated for text use,
- * the terminator not counted in *size). Errors name the path and the reason. */
+ * the terminator not counted in *size). Errors name the path and the reason.
+ * Anything longer than AGDB_READ_FILE_MAX is refused (a device such as /dev/zero
+ * would otherwise be read until memory runs out); pipes and FIFOs are fine. */
+#define AGDB_READ_FILE_MAX ((size_t)256 << 20)
 int agdb_read_file(const char *path, uint8_t **data, size_t *size, agdb_err *e);
 
 /* Atomic write: the data goes to PATH.tmp.<pid>, is flushed and fsync'ed, then

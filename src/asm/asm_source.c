@@ -7,9 +7,11 @@
  * the including file's directory) in its place.
  */
 #include <errno.h>
+#include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "asm_source.h"
 
@@ -156,6 +158,8 @@ static char *dir_of(const char *path)
 static int load_text(asm_source *s, int file, const char *text, size_t size, int depth,
                      int *stack);
 
+#define ASM_MAX_FILE_BYTES (64L << 20)
+
 static int load_path(asm_source *s, const char *path, int from_file, uint32_t from_line,
                      uint32_t from_col, int depth, int *stack)
 {
@@ -173,6 +177,21 @@ static int load_path(asm_source *s, const char *path, int from_file, uint32_t fr
     uint8_t *data;
     size_t size;
     agdb_err e;
+    /* a device or FIFO ($/dev/zero) would be read until memory runs out */
+    struct stat st;
+    if (stat(path, &st) == 0 && (!S_ISREG(st.st_mode) || st.st_size > ASM_MAX_FILE_BYTES)) {
+        bool big = S_ISREG(st.st_mode);
+        if (from_file < 0)
+            src_diag(s, add_file(s, path), 0, 0,
+                     big ? "cannot read %s: larger than 64 MB" : "cannot read %s: not a regular file",
+                     path);
+        else
+            src_diag(s, from_file, from_line, from_col,
+                     big ? "cannot include %s: larger than 64 MB"
+                         : "cannot include %s: not a regular file",
+                     path);
+        return -1;
+    }
     if (agdb_read_file(path, &data, &size, &e) != 0) {
         if (from_file < 0) {
             int f = add_file(s, path);

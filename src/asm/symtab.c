@@ -143,6 +143,142 @@ static int cmp_line(const void *a, const void *b)
     return x < y ? -1 : x > y;
 }
 
+/* A whole field as an unsigned number in base 8 or 10, at most max: no sign, no
+ * wrap-around, no trailing text (strtoul alone accepts "-1" as ULONG_MAX and
+ * "12abc" as 12). */
+static bool parse_unsigned(const char *s, int base, unsigned long max, unsigned long *out)
+{
+    unsigned long v = 0;
+    if (!*s)
+        return false;
+    for (; *s; s++) {
+        unsigned d = (unsigned)(*s - '0');
+        if (*s < '0' || d >= (unsigned)base || d > max || v > (max - d) / (unsigned)base)
+            return false;
+        v = v * (unsigned)base + d;
+    }
+    *out = v;
+    return true;
+}
+
+/* Grows *arr (of *cap elements of size sz) so that one more fits. */
+static bool grow(void **arr, size_t *cap, size_t n, size_t first, size_t sz)
+{
+    if (n < *cap)
+        return true;
+    size_t nc = *cap ? *cap * 2 : first;
+    void *q = realloc(*arr, nc * sz);
+    if (!q)
+        return false;
+    *arr = q;
+    *cap = nc;
+    return true;
+}
+
+/* One "S name kind bank phys value file line" entry; the message names the field. */
+static int parse_symbol(agdb_symtab *t, size_t *cap_s, const char *rest, const char *path,
+                        unsigned lineno, agdb_err *e)
+{
+    char name[64], kind[16], bank[8], phys[16], value[24], file[16], ln[16];
+    int end = 0;
+    if (sscanf(rest, "%63s %15s %7s %15s %23s %15s %15s %n", name, kind, bank, phys, value, file,
+               ln, &end) != 7)
+        return agdb_fail(e, "%s:%u: bad symbol entry: expected 7 fields (name kind bank phys "
+                            "value file line), or a field is too long", path, lineno);
+    if (rest[end])
+        return agdb_fail(e, "%s:%u: bad symbol entry: unexpected text \"%.20s\" after the "
+                            "line field", path, lineno, rest + end);
+    if (strlen(name) >= AGDB_SYM_NAME_MAX)
+        return agdb_fail(e, "%s:%u: bad symbol entry: name \"%.40s...\" is longer than %d "
+                            "characters", path, lineno, name, AGDB_SYM_NAME_MAX - 1);
+    int k = kind_of(kind);
+    if (k < 0)
+        return agdb_fail(e, "%s:%u: bad symbol entry %s: unknown kind \"%s\" (erasable, "
+                            "fixed, interp, const or equate)", path, lineno, name, kind);
+    unsigned long ph = AGDB_NO_PHYS, v, fi, li;
+    if (strcmp(phys, "-") != 0 && !parse_unsigned(phys, 10, AGDB_PHYS_WORDS_ASM - 1, &ph))
+        return agdb_fail(e, "%s:%u: bad symbol entry %s: address field \"%s\" is not \"-\" or "
+                            "a decimal address below %u (outside memory)", path, lineno, name,
+                         phys, AGDB_PHYS_WORDS_ASM);
+    bool neg = value[0] == '-';
+    if (!parse_unsigned(value + neg, 8, INT32_MAX, &v))
+        return agdb_fail(e, "%s:%u: bad symbol entry %s: value field \"%s\" is not an octal "
+                            "number", path, lineno, name, value);
+    if (!parse_unsigned(file, 10, UINT16_MAX, &fi))
+        return agdb_fail(e, "%s:%u: bad symbol entry %s: file field \"%s\" is not a file "
+                            "index", path, lineno, name, file);
+    if (!parse_unsigned(ln, 10, UINT32_MAX, &li))
+        return agdb_fail(e, "%s:%u: bad symbol entry %s: line field \"%s\" is not a line "
+                            "number", path, lineno, name, ln);
+    if (!grow((void **)&t->syms, cap_s, t->n_syms, 1024, sizeof *t->syms))
+        return agdb_fail(e, "%s: out of memory", path);
+    agdb_symbol *s = &t->syms[t->n_syms++];
+    memset(s, 0, sizeof *s);
+    memcpy(s->name, name, strlen(name) + 1); /* length checked above */
+    s->kind = (enum agdb_sym_kind)k;
+    s->phys = (uint32_t)ph;
+    s->value = neg ? -(int32_t)v : (int32_t)v;
+    s->file = (uint16_t)fi;
+    s->line = (uint32_t)li;
+    return 0;
+}
+
+/* "L phys file line" */
+static int parse_line_entry(agdb_symtab *t, size_t *cap_l, const char *rest, const char *path,
+                            unsigned lineno, agdb_err *e)
+{
+    char f[3][16];
+    int end = 0;
+    if (sscanf(rest, "%15s %15s %15s %n", f[0], f[1], f[2], &end) != 3 || rest[end])
+        return agdb_fail(e, "%s:%u: bad line entry: expected \"L phys file line\"", path,
+                         lineno);
+    unsigned long ph, fi, li;
+    if (!parse_unsigned(f[0], 10, AGDB_PHYS_WORDS_ASM - 1, &ph))
+        return agdb_fail(e, "%s:%u: bad line entry: address field \"%s\" is not a decimal "
+                            "address below %u", path, lineno, f[0], AGDB_PHYS_WORDS_ASM);
+    if (!parse_unsigned(f[1], 10, UINT16_MAX, &fi))
+        return agdb_fail(e, "%s:%u: bad line entry: file field \"%s\" is not a file index", path,
+                         lineno, f[1]);
+    if (!parse_unsigned(f[2], 10, UINT32_MAX, &li))
+        return agdb_fail(e, "%s:%u: bad line entry: line field \"%s\" is not a line number", path,
+                         lineno, f[2]);
+    if (!grow((void **)&t->lines, cap_l, t->n_lines, 4096, sizeof *t->lines))
+        return agdb_fail(e, "%s: out of memory", path);
+    t->lines[t->n_lines].phys = (uint32_t)ph;
+    t->lines[t->n_lines].file = (uint16_t)fi;
+    t->lines[t->n_lines].line = (uint32_t)li;
+    t->n_lines++;
+    return 0;
+}
+
+/* "W start count kind" */
+static int parse_words(agdb_symtab *t, const char *rest, const char *path, unsigned lineno,
+                       agdb_err *e)
+{
+    char a[16], b[16], kind[16];
+    int end = 0;
+    unsigned long start, count;
+    if (sscanf(rest, "%15s %15s %15s %n", a, b, kind, &end) != 3 || rest[end])
+        return agdb_fail(e, "%s:%u: bad word-kind entry: expected \"W start count kind\"", path,
+                         lineno);
+    if (!parse_unsigned(a, 10, AGDB_PHYS_WORDS_ASM, &start) ||
+        !parse_unsigned(b, 10, AGDB_PHYS_WORDS_ASM - start, &count))
+        return agdb_fail(e, "%s:%u: bad word-kind entry: start \"%s\" and count \"%s\" must be "
+                            "decimal and stay inside memory (%u words)", path, lineno, a, b,
+                         AGDB_PHYS_WORDS_ASM);
+    int k = kind_of(kind);
+    if (k < 0)
+        return agdb_fail(e, "%s:%u: bad word-kind entry: unknown kind \"%s\"", path, lineno, kind);
+    if (!t->word_kind) {
+        t->word_kind = malloc(AGDB_PHYS_WORDS_ASM);
+        if (!t->word_kind)
+            return agdb_fail(e, "%s: out of memory", path);
+        memset(t->word_kind, 0xff, AGDB_PHYS_WORDS_ASM);
+    }
+    memset(t->word_kind + start, k, count);
+    return 0;
+}
+
 int agdb_symtab_load(agdb_symtab *t, const char *path, agdb_err *e)
 {
     memset(t, 0, sizeof *t);
@@ -155,13 +291,24 @@ int agdb_symtab_load(agdb_symtab *t, const char *path, agdb_err *e)
     size_t cap_s = 0, cap_l = 0, cap_f = 0;
     bool seen_header = false, seen_end = false;
     int rc = 0;
-    while (*p) {
+    char *nul = memchr(data, 0, size);
+    if (nul) {
+        unsigned at = 1;
+        for (const char *q = (const char *)data; q < nul; q++)
+            at += *q == '\n';
+        rc = agdb_fail(e, "%s:%u: not a text file (NUL byte at offset %zu)", path, at,
+                       (size_t)(nul - (char *)data));
+    }
+    while (rc == 0 && *p) {
         char *nl = strchr(p, '\n');
         if (nl)
             *nl = 0;
         lineno++;
         char *line = p;
         p = nl ? nl + 1 : p + strlen(p);
+        size_t len = strlen(line);
+        if (len && line[len - 1] == '\r') /* CRLF line ends (a file copied through Windows) */
+            line[--len] = 0;
         if (!*line || *line == '#')
             continue;
         if (!seen_header) {
@@ -174,71 +321,34 @@ int agdb_symtab_load(agdb_symtab *t, const char *path, agdb_err *e)
             continue;
         }
         if (line[0] == 'F' && line[1] == ' ') {
-            size_t idx;
+            char idx[16];
             int off = 0;
-            if (sscanf(line + 2, "%zu %n", &idx, &off) < 1 || idx != t->n_files) {
-                rc = agdb_fail(e, "%s:%u: bad file entry", path, lineno);
+            unsigned long i;
+            if (sscanf(line + 2, "%15s %n", idx, &off) < 1 ||
+                !parse_unsigned(idx, 10, SIZE_MAX, &i) || i != t->n_files) {
+                rc = agdb_fail(e, "%s:%u: bad file entry: index field must be %zu (files are "
+                                  "numbered 0, 1, 2 ... in order)", path, lineno, t->n_files);
                 break;
             }
-            if (t->n_files == cap_f) {
-                cap_f = cap_f ? cap_f * 2 : 64;
-                t->files = realloc(t->files, cap_f * sizeof *t->files);
+            if (t->n_files >= UINT16_MAX) {
+                rc = agdb_fail(e, "%s:%u: more than %u source files", path, lineno, UINT16_MAX);
+                break;
             }
-            t->files[t->n_files++] = strdup(line + 2 + off);
+            if (!grow((void **)&t->files, &cap_f, t->n_files, 64, sizeof *t->files) ||
+                !(t->files[t->n_files] = strdup(line + 2 + off))) {
+                rc = agdb_fail(e, "%s: out of memory", path);
+                break;
+            }
+            t->n_files++;
         } else if (line[0] == 'S' && line[1] == ' ') {
-            char name[64], kind[16], bank[8], phys[16], value[24];
-            unsigned file, ln;
-            if (sscanf(line + 2, "%63s %15s %7s %15s %23s %u %u", name, kind, bank, phys, value,
-                       &file, &ln) != 7 ||
-                kind_of(kind) < 0 || strlen(name) >= AGDB_SYM_NAME_MAX) {
-                rc = agdb_fail(e, "%s:%u: bad symbol entry", path, lineno);
+            if ((rc = parse_symbol(t, &cap_s, line + 2, path, lineno, e)) != 0)
                 break;
-            }
-            if (t->n_syms == cap_s) {
-                cap_s = cap_s ? cap_s * 2 : 1024;
-                t->syms = realloc(t->syms, cap_s * sizeof *t->syms);
-            }
-            agdb_symbol *s = &t->syms[t->n_syms++];
-            memset(s, 0, sizeof *s);
-            memcpy(s->name, name, strlen(name) + 1); /* length checked above */
-            s->kind = (enum agdb_sym_kind)kind_of(kind);
-            s->phys = strcmp(phys, "-") == 0 ? AGDB_NO_PHYS : (uint32_t)strtoul(phys, NULL, 10);
-            if (s->phys != AGDB_NO_PHYS && s->phys >= AGDB_PHYS_WORDS_ASM) {
-                rc = agdb_fail(e, "%s:%u: symbol %s: address %s is outside memory", path, lineno,
-                               name, phys);
-                break;
-            }
-            long v = strtol(value[0] == '-' ? value + 1 : value, NULL, 8);
-            s->value = (int32_t)(value[0] == '-' ? -v : v);
-            s->file = (uint16_t)file;
-            s->line = ln;
         } else if (line[0] == 'L' && line[1] == ' ') {
-            unsigned ph, file, ln;
-            if (sscanf(line + 2, "%u %u %u", &ph, &file, &ln) != 3) {
-                rc = agdb_fail(e, "%s:%u: bad line entry", path, lineno);
+            if ((rc = parse_line_entry(t, &cap_l, line + 2, path, lineno, e)) != 0)
                 break;
-            }
-            if (t->n_lines == cap_l) {
-                cap_l = cap_l ? cap_l * 2 : 4096;
-                t->lines = realloc(t->lines, cap_l * sizeof *t->lines);
-            }
-            t->lines[t->n_lines].phys = ph;
-            t->lines[t->n_lines].file = (uint16_t)file;
-            t->lines[t->n_lines].line = ln;
-            t->n_lines++;
         } else if (line[0] == 'W' && line[1] == ' ') {
-            unsigned start, count;
-            char kind[16];
-            if (sscanf(line + 2, "%u %u %15s", &start, &count, kind) != 3 || kind_of(kind) < 0 ||
-                start > AGDB_PHYS_WORDS_ASM || count > AGDB_PHYS_WORDS_ASM - start) {
-                rc = agdb_fail(e, "%s:%u: bad word-kind entry", path, lineno);
+            if ((rc = parse_words(t, line + 2, path, lineno, e)) != 0)
                 break;
-            }
-            if (!t->word_kind) {
-                t->word_kind = malloc(AGDB_PHYS_WORDS_ASM);
-                memset(t->word_kind, 0xff, AGDB_PHYS_WORDS_ASM);
-            }
-            memset(t->word_kind + start, kind_of(kind), count);
         } else if (strncmp(line, "files ", 6) == 0 || strncmp(line, "symbols ", 8) == 0 ||
                    strncmp(line, "lines ", 6) == 0 || strncmp(line, "words ", 6) == 0) {
             continue;
@@ -259,12 +369,16 @@ int agdb_symtab_load(agdb_symtab *t, const char *path, agdb_err *e)
                 rc = agdb_fail(e, "%s: symbol %s names file %u, but there are %zu files", path,
                                t->syms[i].name, t->syms[i].file, t->n_files);
         for (size_t i = 0; i < t->n_lines && rc == 0; i++)
-            if (t->lines[i].file >= t->n_files || t->lines[i].phys >= AGDB_PHYS_WORDS_ASM)
-                rc = agdb_fail(e, "%s: line entry %zu is out of range", path, i);
+            if (t->lines[i].file >= t->n_files)
+                rc = agdb_fail(e, "%s: line entry %zu (for address %u) names file %u, but "
+                                  "there are %zu files", path, i, t->lines[i].phys,
+                               t->lines[i].file, t->n_files);
     }
     if (rc == 0) {
-        qsort(t->syms, t->n_syms, sizeof *t->syms, cmp_sym);
-        qsort(t->lines, t->n_lines, sizeof *t->lines, cmp_line);
+        if (t->n_syms) /* qsort's base must not be NULL, even for no elements */
+            qsort(t->syms, t->n_syms, sizeof *t->syms, cmp_sym);
+        if (t->n_lines)
+            qsort(t->lines, t->n_lines, sizeof *t->lines, cmp_line);
         if (agdb_symtab_index(t) != 0)
             rc = agdb_fail(e, "%s: out of memory", path);
     }

@@ -36,6 +36,12 @@ static int disp_number(agdb_dispersion *d, agdb_cfg_node *n, double *v, agdb_err
     char unit[24];
     if (number_with_unit(n, v, unit, sizeof unit, e) < 0)
         return -1;
+    /* an unknown unit is this line's fault, not the nominal's it is later
+     * converted to (found by the Z2 fuzzing: "sigma: 300 elb") */
+    double same;
+    agdb_err ue;
+    if (unit[0] && agdb_unit_convert(*v, unit, unit, &same, &ue) < 0)
+        return agdb_cfg_fail(e, n, "%s", ue.msg);
     if (!d->unit[0] && unit[0])
         strcpy(d->unit, unit);
     if (strcmp(unit, d->unit) != 0) {
@@ -386,8 +392,13 @@ int agdb_campaign_load(agdb_campaign *c, const char *path, agdb_err *e)
                         agdb_cfg_fail(e, nominal, "'%s' is not a number", nominal->value);
                         goto out;
                     }
-                } else if (disp_number(d, nominal, &d->mean, e) < 0) {
-                    goto out;
+                } else {
+                    agdb_err ne;
+                    if (disp_number(d, nominal, &d->mean, &ne) < 0) {
+                        agdb_cfg_fail(e, it, "the nominal value does not fit the "
+                                      "dispersion's unit '%s': %s", d->unit, ne.msg);
+                        goto out;
+                    }
                 }
                 d->relative = false;
             }

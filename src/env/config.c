@@ -13,6 +13,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <yaml.h>
 
 struct agdb_cfg {
@@ -22,6 +23,11 @@ struct agdb_cfg {
 };
 
 #define MAX_DEPTH 64
+/* YAML aliases share a node, the tree copies it: nine aliases of nine aliases
+ * of ... ("billion laughs") would expand to 10^8 nodes and never finish. No
+ * data file comes near this many values (lm.yaml has a few hundred). */
+#define MAX_NODES 200000
+#define MAX_FILE_BYTES (64 << 20)
 #define MAX_INCLUDE_DEPTH 8
 
 /* ---- small helpers ------------------------------------------------------- */
@@ -94,6 +100,7 @@ typedef struct build_ctx {
     const char *file; /* interned */
     agdb_err *e;
     int include_depth;
+    size_t n_nodes; /* built so far in this file, against MAX_NODES */
 } build_ctx;
 
 static int merge_into(agdb_cfg_node *dst, agdb_cfg_node *src);
@@ -217,6 +224,11 @@ static agdb_cfg_node *build(build_ctx *b, yaml_document_t *doc, yaml_node_t *yn,
         agdb_fail(b->e, "%s:%d: nesting too deep", b->file, (int)yn->start_mark.line + 1);
         return NULL;
     }
+    if (++b->n_nodes > MAX_NODES) {
+        agdb_fail(b->e, "%s:%d: more than %d values (aliases of aliases?)", b->file,
+                  (int)yn->start_mark.line + 1, MAX_NODES);
+        return NULL;
+    }
     agdb_cfg_node *n = NULL;
     switch (yn->type) {
     case YAML_SCALAR_NODE:
@@ -307,6 +319,40 @@ static agdb_cfg_node *build(build_ctx *b, yaml_document_t *doc, yaml_node_t *yn,
     return NULL;
 }
 
+/* libyaml's scanner takes time quadratic in the nesting of flow collections
+ * ('{' * 40000 takes seconds), and the tree refuses more than MAX_DEPTH levels
+ * anyway: a first pass over the events stops at the first level too deep, long
+ * before the quadratic cost shows (found by the Z2 fuzzing). Syntax errors are
+ * left to the real load, which reports them. */
+static int check_nesting(const char *name, const unsigned char *text, size_t size, agdb_err *e)
+{
+    yaml_parser_t parser;
+    if (!yaml_parser_initialize(&parser))
+        return agdb_fail(e, "%s: cannot initialise the YAML parser", name);
+    yaml_parser_set_input_string(&parser, text, size);
+    int depth = 0, r = 0;
+    for (;;) {
+        yaml_event_t ev;
+        if (!yaml_parser_parse(&parser, &ev))
+            break;
+        yaml_event_type_t t = ev.type;
+        int line = (int)ev.start_mark.line + 1;
+        yaml_event_delete(&ev);
+        if (t == YAML_STREAM_END_EVENT)
+            break;
+        if (t == YAML_SEQUENCE_START_EVENT || t == YAML_MAPPING_START_EVENT) {
+            if (++depth > MAX_DEPTH) {
+                r = agdb_fail(e, "%s:%d: nesting too deep", name, line);
+                break;
+            }
+        } else if (t == YAML_SEQUENCE_END_EVENT || t == YAML_MAPPING_END_EVENT) {
+            depth--;
+        }
+    }
+    yaml_parser_delete(&parser);
+    return r;
+}
+
 static int parse_text(agdb_cfg *c, const char *name, const unsigned char *text, size_t size,
                       int include_depth, agdb_cfg_node **out, agdb_err *e)
 {
@@ -314,6 +360,8 @@ static int parse_text(agdb_cfg *c, const char *name, const unsigned char *text, 
     const char *file = intern_file(c, name);
     if (!file)
         return agdb_fail(e, "out of memory");
+    if (check_nesting(name, text, size, e) < 0)
+        return -1;
     yaml_parser_t parser;
     yaml_document_t doc;
     if (!yaml_parser_initialize(&parser))
@@ -335,7 +383,7 @@ static int parse_text(agdb_cfg *c, const char *name, const unsigned char *text, 
         if (!*out)
             r = agdb_fail(e, "out of memory");
     } else {
-        build_ctx b = {c, file, e, include_depth};
+        build_ctx b = {c, file, e, include_depth, 0};
         *out = build(&b, &doc, root, 0);
         if (!*out)
             r = -1;
@@ -350,6 +398,14 @@ static int load_file_tree(agdb_cfg *c, const char *path, int include_depth, agdb
 {
     uint8_t *data = NULL;
     size_t size = 0;
+    /* a device or FIFO (include: /dev/zero) would be read until memory runs out */
+    struct stat st;
+    bool known = stat(path, &st) == 0;
+    if (known && !S_ISREG(st.st_mode))
+        return agdb_fail(e, "%s: not a regular file", path);
+    if (known && st.st_size > MAX_FILE_BYTES)
+        return agdb_fail(e, "%s: larger than %d MB: not a data file", path,
+                         MAX_FILE_BYTES >> 20);
     if (agdb_read_file(path, &data, &size, e) < 0)
         return -1;
     int r = parse_text(c, path, data, size, include_depth, out, e);
@@ -675,8 +731,8 @@ int agdb_cfg_node_number(agdb_cfg_node *n, const char *unit, double *v, agdb_err
     char *end;
     errno = 0;
     double x = strtod(s, &end);
-    if (end == s || errno == ERANGE || isnan(x))
-        return agdb_cfg_fail(e, n, "'%s' is not a number", s);
+    if (end == s || errno == ERANGE || !isfinite(x))   /* no NaN, no infinity */
+        return agdb_cfg_fail(e, n, "'%s' is not a (finite) number", s);
     while (*end == ' ' || *end == '\t')
         end++;
     if (*end == 0) {
@@ -686,6 +742,8 @@ int agdb_cfg_node_number(agdb_cfg_node *n, const char *unit, double *v, agdb_err
     agdb_err ue;
     if (agdb_unit_convert(x, end, unit, v, &ue) < 0)
         return agdb_cfg_fail(e, n, "'%s': %s", s, ue.msg);
+    if (!isfinite(*v))
+        return agdb_cfg_fail(e, n, "'%s' is out of range in %s", s, unit[0] ? unit : "its unit");
     return 0;
 }
 

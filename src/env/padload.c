@@ -222,9 +222,13 @@ int agdb_padload_load(agdb_padload *p, const char *path, agdb_symbol_lookup look
     memcpy(text, data, size);
     text[size] = 0;
     free(data);
-    if (strlen(text) != size) {
+    size_t nul = strlen(text);
+    if (nul != size) {
+        unsigned line = 1;
+        for (size_t i = 0; i < nul; i++)
+            line += text[i] == '\n';
         free(text);
-        return agdb_fail(e, "%s: not a text file (NUL byte)", path);
+        return agdb_fail(e, "%s:%u: not a text file (NUL byte at offset %zu)", path, line, nul);
     }
     int rc = agdb_padload_parse(p, path, text, lookup, arg, e);
     free(text);

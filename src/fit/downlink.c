@@ -68,6 +68,15 @@ int agdb_downlink_load(agdb_downlink_def *d, const char *path, agdb_err *e)
             agdb_cfg_string(it, "name", f->name, sizeof f->name, e) < 0 ||
             agdb_cfg_string(it, "unit", f->unit, sizeof f->unit, e) < 0)
             goto out;
+        /* the name becomes a CSV header "NAME[UNIT]": characters that the reader
+         * takes as structure would make a recording agdb writes and cannot read */
+        size_t nl = strlen(f->name);
+        if (nl == 0 || strpbrk(f->name, ",[]\"#\r\n\t") || f->name[0] == ' ' ||
+            f->name[nl - 1] == ' ') {
+            agdb_cfg_fail(e, agdb_cfg_find(it, "name"), "field name '%s' is empty or holds one "
+                          "of , [ ] \" # or a tab, or starts or ends with a space", f->name);
+            goto out;
+        }
         if (!agdb_unit_to_si(f->unit, NULL, NULL)) {
             agdb_cfg_fail(e, agdb_cfg_find(it, "unit"), "unknown unit '%s'", f->unit);
             goto out;
@@ -82,6 +91,13 @@ int agdb_downlink_load(agdb_downlink_def *d, const char *path, agdb_err *e)
         f->word = (unsigned)w;
         if (agdb_cfg_number_opt(it, "scale", "", 1.0, &f->scale, e) < 0)
             goto out;
+        /* finite and bounded: every value of the field (|raw| < 2^28) stays finite, so the
+         * recording made from it can be written and read back */
+        if (!isfinite(f->scale) || fabs(f->scale) > 1e30) {
+            agdb_cfg_fail(e, agdb_cfg_find(it, "scale"), "scale %g is not a finite number of "
+                          "magnitude at most 1e30", f->scale);
+            goto out;
+        }
         for (unsigned j = 0; j < i; j++)
             if (strcmp(d->field[j].name, f->name) == 0) {
                 agdb_cfg_fail(e, it, "duplicate field '%s'", f->name);
@@ -100,6 +116,11 @@ int agdb_downlink_load(agdb_downlink_def *d, const char *path, agdb_err *e)
             agdb_cfg_fail(e, agdb_cfg_find(dl, "time"), "time must name a clock field");
             goto out;
         }
+    }
+    if (d->n_fields - (d->time_field >= 0 ? 1u : 0u) == 0) {
+        /* a recording needs a value column besides its time */
+        agdb_cfg_fail(e, fl, "fields: at least one field besides the time field is needed");
+        goto out;
     }
     if (agdb_cfg_check_unused(agdb_cfg_root(cfg), e) < 0)
         goto out;

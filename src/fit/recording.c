@@ -157,6 +157,11 @@ int agdb_recording_convert_units(agdb_recording *rec, const agdb_recording *ref,
 
 /* ---- reading -------------------------------------------------------------- */
 
+/* Columns a file may have. Each new column is checked against every earlier
+ * one for a duplicate name, so a header of 50,000 columns (a mangled file)
+ * took minutes (and 4,000 some seconds under ASan); telemetry has tens. */
+#define REC_READ_MAX_COLS 1024
+
 /* Parser state handed to libcsv's callbacks. */
 typedef struct reader {
     agdb_recording *r;
@@ -206,8 +211,14 @@ static void on_field(void *data, size_t len, void *ctx)
     if (rd->failed)
         return;
     char buf[256];
-    if (len >= sizeof buf)
-        len = sizeof buf - 1;
+    if (len >= sizeof buf) {
+        /* cut short, a long number would read as another one: refuse it */
+        char n[32];
+        snprintf(n, sizeof n, "%zu", len);
+        reader_fail(rd, "field %s is %s characters long (at most 255)",
+                    rd->header_done ? "value" : "header", n);
+        return;
+    }
     memcpy(buf, data, len);
     buf[len] = 0;
     char *s = buf;
@@ -234,13 +245,21 @@ static void on_field(void *data, size_t len, void *ctx)
                 reader_fail(rd, "first column '%s' must be time (e.g. t[s]), not [%s]", name, unit);
             return;
         }
+        if (rd->r->n_cols >= REC_READ_MAX_COLS) {
+            char n[32];
+            snprintf(n, sizeof n, "%d", REC_READ_MAX_COLS);
+            reader_fail(rd, "more than %s value columns in the header%s", n, "");
+            return;
+        }
         agdb_err ce;
         if (agdb_recording_add_col(rd->r, name, unit, 0.0, &ce) < 0)
             reader_fail(rd, "%.400s%s", ce.msg, "");
         return;
     }
     if (col > rd->r->n_cols) {
-        reader_fail(rd, "more fields than the %s columns of the header%s", "header", "");
+        char nc[32];
+        snprintf(nc, sizeof nc, "%zu", rd->r->n_cols + 1);
+        reader_fail(rd, "more fields than the %s columns of the header%s", nc, "");
         return;
     }
     double v = NAN;
@@ -282,6 +301,8 @@ static void on_row(int c, void *ctx)
             reader_fail(rd, "the header needs a time column and at least one value column%s%s",
                         "", "");
         rd->row = calloc(rd->r->n_cols ? rd->r->n_cols : 1, sizeof *rd->row);
+        if (!rd->row)
+            reader_fail(rd, "out of memory%s%s", "", "");
         rd->field = 0;
         return;
     }
@@ -294,10 +315,15 @@ static void on_row(int c, void *ctx)
         return;
     }
     agdb_err re;
-    if (agdb_recording_add_row(rd->r, rd->t, rd->row, &re) < 0) {
+    if (!isfinite(rd->t)) {
+        reader_fail(rd, "column 't': the time is too large (not finite in seconds)%s%s", "", "");
+    } else if (agdb_recording_add_row(rd->r, rd->t, rd->row, &re) < 0) {
         char ts[64];
         snprintf(ts, sizeof ts, "%.9g", rd->t);
-        reader_fail(rd, "time %s s is out of order (times must increase)%s", ts, "");
+        if (rd->r->n_rows && !(rd->t > rd->r->t[rd->r->n_rows - 1]))
+            reader_fail(rd, "time %s s is out of order (times must increase)%s", ts, "");
+        else
+            reader_fail(rd, "%.400s%s", re.msg, "");
     }
     for (size_t i = 0; i < rd->r->n_cols; i++)
         rd->row[i] = NAN;
@@ -315,9 +341,10 @@ static void on_comment(reader *rd, const char *line, size_t len, char *pending_q
     buf[len] = 0;
     if (strncmp(buf, "# quantum ", 10) == 0) {
         size_t used = strlen(pending_quanta);
-        if (used + strlen(buf + 10) + 2 < cap) {
-            strcat(pending_quanta, buf + 10);
-            strcat(pending_quanta, "\n");
+        int n = snprintf(pending_quanta + used, cap - used, "%u %s\n", rd->line, buf + 10);
+        if (n < 0 || (size_t)n >= cap - used) {
+            pending_quanta[used] = 0;
+            reader_fail(rd, "too many '# quantum' lines (%s%s)", "at most about 4 KiB of them", "");
         }
     } else if (strncmp(buf, "# source ", 9) == 0) {
         snprintf(rd->r->comment, sizeof rd->r->comment, "%.255s", buf + 9);
@@ -337,6 +364,17 @@ int agdb_recording_load(agdb_recording *r, const char *path, agdb_err *e)
         return agdb_fail(e, "%s: cannot start the CSV parser", path);
     }
     reader rd = {.r = r, .path = path, .e = e, .line = 0};
+    const uint8_t *nul = memchr(data, 0, size);
+    if (nul) {
+        /* libcsv would pass it inside a field, and strtod stop at it: "1<NUL>x" read as 1 */
+        unsigned at = 1;
+        for (const uint8_t *q = data; q < nul; q++)
+            at += *q == '\n';
+        csv_free(&p);
+        free(data);
+        return agdb_fail(e, "%s:%u: not a text file (NUL byte at offset %zu)", path, at,
+                         (size_t)(nul - data));
+    }
     char quanta[4096] = "";
     const char *s = (const char *)data, *end = s + size;
     while (s < end && !rd.failed) {
@@ -372,12 +410,19 @@ int agdb_recording_load(agdb_recording *r, const char *path, agdb_err *e)
         char *nl = strchr(q, '\n');
         *nl = 0;
         char name[AGDB_REC_NAME_MAX];
+        unsigned qline = 0;
         double step;
-        if (sscanf(q, "%47s %lf", name, &step) == 2) {
+        int used = 0;
+        if (sscanf(q, "%u %47s %lf %n", &qline, name, &step, &used) != 3 || q[used] ||
+            !isfinite(step) || step < 0) {
+            rd.failed = true;
+            agdb_fail(e, "%s:%u: '# quantum %.60s': expected a column name and a finite step "
+                         ">= 0", path, qline, strchr(q, ' ') ? strchr(q, ' ') + 1 : q);
+        } else {
             int c = agdb_recording_col(r, name);
             if (c < 0) {
                 rd.failed = true;
-                agdb_fail(e, "%s: '# quantum %s': no such column", path, name);
+                agdb_fail(e, "%s:%u: '# quantum %s': no such column", path, qline, name);
             } else
                 r->cols[c].quantum = step;
         }

@@ -95,7 +95,12 @@ typedef struct parser {
     agdb_err *e;
     int col;
     bool failed;
+    int depth; /* nesting of unary operators and parentheses, against MAX_EXPR_DEPTH */
 } parser;
+
+/* Deep enough for any expression a person types; 100000 '(' would otherwise
+ * overflow the stack (found by the Z2 fuzzing). */
+#define MAX_EXPR_DEPTH 256
 
 static int perr(parser *ps, const char *at, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
@@ -359,7 +364,26 @@ static int deref(parser *ps, const char *at, agdb_value *v)
     return 0;
 }
 
+static int parse_unary_at(parser *ps, agdb_value *v);
+
 static int parse_unary(parser *ps, agdb_value *v)
+{
+    if (ps->depth >= MAX_EXPR_DEPTH)
+        return perr(ps, ps->p, "expression nested too deeply (more than %d levels)",
+                    MAX_EXPR_DEPTH);
+    ps->depth++;
+    int r = parse_unary_at(ps, v);
+    ps->depth--;
+    return r;
+}
+
+/* Integer arithmetic wraps in 64 bits (two's complement) instead of being
+ * undefined on overflow: 0d9223372036854775807 + 1 is -0d9223372036854775808. */
+static int64_t wrap_add(int64_t a, int64_t b) { return (int64_t)((uint64_t)a + (uint64_t)b); }
+static int64_t wrap_sub(int64_t a, int64_t b) { return (int64_t)((uint64_t)a - (uint64_t)b); }
+static int64_t wrap_mul(int64_t a, int64_t b) { return (int64_t)((uint64_t)a * (uint64_t)b); }
+
+static int parse_unary_at(parser *ps, agdb_value *v)
 {
     skip_ws(ps);
     const char *at = ps->p;
@@ -373,7 +397,7 @@ static int parse_unary(parser *ps, agdb_value *v)
         switch (op) {
         case '+': break;
         case '-':
-            if (v->is_real) v->r = -v->r; else v->i = -v->i;
+            if (v->is_real) v->r = -v->r; else v->i = wrap_sub(0, v->i);
             v->loc = AGDB_LOC_NONE;
             break;
         case '!': *v = int_value(!agdb_value_true(v)); break;
@@ -418,9 +442,9 @@ static int apply(parser *ps, const char *at, const char *op, agdb_value *a, cons
     else if (!strcmp(op, ">=")) r.i = real ? x >= y : i >= j;
     else if (!strcmp(op, "<")) r.i = real ? x < y : i < j;
     else if (!strcmp(op, ">")) r.i = real ? x > y : i > j;
-    else if (!strcmp(op, "+")) { if (real) { r.is_real = true; r.r = x + y; } else r.i = i + j; }
-    else if (!strcmp(op, "-")) { if (real) { r.is_real = true; r.r = x - y; } else r.i = i - j; }
-    else if (!strcmp(op, "*")) { if (real) { r.is_real = true; r.r = x * y; } else r.i = i * j; }
+    else if (!strcmp(op, "+")) { if (real) { r.is_real = true; r.r = x + y; } else r.i = wrap_add(i, j); }
+    else if (!strcmp(op, "-")) { if (real) { r.is_real = true; r.r = x - y; } else r.i = wrap_sub(i, j); }
+    else if (!strcmp(op, "*")) { if (real) { r.is_real = true; r.r = x * y; } else r.i = wrap_mul(i, j); }
     else if (!strcmp(op, "/") || !strcmp(op, "%")) {
         if (real && op[0] == '/') {
             r.is_real = true;
@@ -430,7 +454,10 @@ static int apply(parser *ps, const char *at, const char *op, agdb_value *a, cons
                 return perr(ps, at, "%% needs integers");
             if (j == 0)
                 return perr(ps, at, "division by zero");
-            r.i = op[0] == '/' ? i / j : i % j;
+            if (j == -1) /* INT64_MIN / -1 overflows */
+                r.i = op[0] == '/' ? wrap_sub(0, i) : 0;
+            else
+                r.i = op[0] == '/' ? i / j : i % j;
         }
     } else {
         if (real)

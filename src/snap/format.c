@@ -203,6 +203,228 @@ int agdb_snap_capture(const agdb_sim *sim, const agdb_snap_identity *id, unsigne
     return 0;
 }
 
+/* ---- content checks --------------------------------------------------------- */
+
+/* Framing and checksums prove a file is what some agdb wrote; they do not prove
+ * the state inside is one a simulation can hold (a hand-made file, or one from a
+ * buggy writer, with valid checksums). Before a commit, every count must fit its
+ * table, every index its range, every bool be 0 or 1 (another byte value is
+ * undefined behaviour when loaded), and the cpu's cached bank bases must follow
+ * from its bank registers, as src/cpu keeps them: otherwise the first
+ * instruction after a restore could read or write outside the sim. A refusal
+ * names the section and the member. */
+
+/* A bool's byte, read without loading it as a bool. */
+static unsigned bool_byte(const bool *b)
+{
+    uint8_t v;
+    memcpy(&v, b, 1);
+    return v;
+}
+
+#define CHECK_BOOL(sec, expr, label)                                                          \
+    do {                                                                                      \
+        unsigned v_ = bool_byte(&(expr));                                                     \
+        if (v_ > 1)                                                                           \
+            return agdb_fail(e, "snapshot section '%s': %s is %u, not a boolean (0 or 1)",   \
+                             sec, label, v_);                                                 \
+    } while (0)
+
+#define CHECK_MAX(sec, value, max, label)                                                     \
+    do {                                                                                      \
+        long long v_ = (long long)(value);                                                    \
+        if (v_ < 0 || v_ > (long long)(max))                                                  \
+            return agdb_fail(e, "snapshot section '%s': %s is %lld, outside 0..%lld", sec,   \
+                             label, v_, (long long)(max));                                    \
+    } while (0)
+
+/* The bank base of a page as src/cpu/cpu.c caches it (agdb/cpu.h page_base): EB
+ * bits 9-11 pick the switched erasable bank, FB bits 11-15 the switched fixed
+ * bank, channel 7 bit 7 (superbank) turns banks 030-033 into 040-043, and
+ * 044-047 do not exist (any negative base: no physical word). */
+static bool page_base_ok(const agc_cpu *c, unsigned page, int32_t got)
+{
+    if (page <= 2)
+        return got == 0;
+    if (page == 3)
+        return got == (int32_t)(((c->eb >> 8) & 7u) * 0400u) - 01400;
+    if (page >= 8)
+        return got == AGC_ERASABLE_WORDS;
+    unsigned bank = (c->fb >> 10) & 037u;
+    if (bank >= 030 && (c->channels[7] & 0100u))
+        bank += 010;
+    if (bank >= AGC_FIXED_BANKS)
+        return got < 0 && got + 07777 < 0;
+    return got == (int32_t)(AGC_ERASABLE_WORDS + bank * 02000u) - 02000;
+}
+
+static int check_cpu(const agc_cpu *c, agdb_err *e)
+{
+    const char *s = "cpu";
+    CHECK_MAX(s, c->n_events, AGC_MAX_EVENTS, "n_events");
+    /* Z holds what a program stores into it (15 bits, agc_oc); fetches use 12 */
+    CHECK_MAX(s, c->z, 077777, "Z");
+    if (c->eb & ~03400u)
+        return agdb_fail(e, "snapshot section 'cpu': EB is %05o: only bits 9-11 exist", c->eb);
+    if (c->fb & ~076000u)
+        return agdb_fail(e, "snapshot section 'cpu': FB is %05o: only bits 11-15 exist", c->fb);
+    bool never_set = true; /* a cpu never powered on: no bases computed yet; they then
+                              resolve every address to phys = address, inside the sim */
+    for (unsigned k = 0; k < 16; k++)
+        never_set &= c->page_base[k] == 0;
+    for (unsigned k = 0; k < 16 && !never_set; k++)
+        if (!page_base_ok(c, k, c->page_base[k]))
+            return agdb_fail(e, "snapshot section 'cpu': page_base[%u] is %ld, which does not "
+                                "follow from EB %05o, FB %05o and channel 7 %05o", k,
+                             (long)c->page_base[k], c->eb, c->fb, c->channels[7]);
+    CHECK_MAX(s, c->n_after, sizeof c->after_kind / sizeof c->after_kind[0], "n_after");
+    CHECK_BOOL(s, c->inhibit, "inhibit");
+    CHECK_BOOL(s, c->in_rupt, "in_rupt");
+    CHECK_BOOL(s, c->extracode, "extracode");
+    CHECK_BOOL(s, c->subst, "subst");
+    CHECK_BOOL(s, c->exec_skip, "exec_skip");
+    CHECK_BOOL(s, c->standby, "standby");
+    CHECK_BOOL(s, c->sby_pressed, "sby_pressed");
+    CHECK_BOOL(s, c->sby_still_pressed, "sby_still_pressed");
+    CHECK_BOOL(s, c->downrupt_enabled, "downrupt_enabled");
+    CHECK_BOOL(s, c->alarms_enabled, "alarms_enabled");
+    CHECK_BOOL(s, c->nw_armed, "nw_armed");
+    CHECK_BOOL(s, c->nw_tripped, "nw_tripped");
+    CHECK_BOOL(s, c->rupt_lock_armed, "rupt_lock_armed");
+    CHECK_BOOL(s, c->tc_trap_armed, "tc_trap_armed");
+    CHECK_BOOL(s, c->trap31a, "trap31a");
+    CHECK_BOOL(s, c->trap31b, "trap31b");
+    CHECK_BOOL(s, c->trap32, "trap32");
+    return 0;
+}
+
+static int check_diag(const agdb_diag *d, agdb_err *e)
+{
+    const char *s = "diag";
+    CHECK_MAX(s, d->n_points, AGDB_MAX_POINTS, "n_points");
+    CHECK_MAX(s, d->n_hits, AGDB_MAX_HITS, "n_hits");
+    CHECK_MAX(s, d->n_loc, d->n_points, "n_loc (at most n_points)");
+    CHECK_BOOL(s, d->stepping_over, "stepping_over");
+    CHECK_BOOL(s, d->unused_check, "unused_check");
+    for (unsigned i = 0; i < d->n_loc; i++)
+        if (d->loc_index[i] >= d->n_points)
+            return agdb_fail(e, "snapshot section 'diag': loc_index[%u] is %u, past the %u "
+                                "points", i, d->loc_index[i], d->n_points);
+    for (unsigned i = 0; i < d->n_points; i++) {
+        const agdb_point *p = &d->points[i];
+        char label[64];
+        snprintf(label, sizeof label, "points[%u].enabled", i);
+        CHECK_BOOL(s, p->enabled, label);
+        snprintf(label, sizeof label, "points[%u].temporary", i);
+        CHECK_BOOL(s, p->temporary, label);
+        if (!memchr(p->where_text, 0, sizeof p->where_text) ||
+            !memchr(p->cond, 0, sizeof p->cond) || !memchr(p->commands, 0, sizeof p->commands))
+            return agdb_fail(e, "snapshot section 'diag': points[%u]: a text is not terminated",
+                             i);
+        /* the rule agdb_diag_add applies (src/diag/diag.c) */
+        uint32_t limit = p->space == AGDB_SP_CHANNEL ? AGC_CHANNELS : AGC_PHYS_WORDS;
+        if (p->kind != AGDB_PT_TIME && p->where >= limit)
+            return agdb_fail(e, "snapshot section 'diag': points[%u]: location %u is outside "
+                                "%s", i, p->where,
+                             p->space == AGDB_SP_CHANNEL ? "the channels" : "memory");
+    }
+    return 0;
+}
+
+#ifdef AGDB_SNAP_SIM_HAS_COMM
+static int check_comm(const agdb_comm *c, agdb_err *e)
+{
+    const char *s = "comm";
+    CHECK_MAX(s, c->n_cmd, AGDB_CMD_MAX, "n_cmd");
+    CHECK_MAX(s, c->n_stop, AGDB_TIMESTOP_MAX, "n_stop");
+    CHECK_BOOL(s, c->in_update, "in_update");
+    CHECK_BOOL(s, c->in_read, "in_read");
+    for (unsigned i = 0; i < AGDB_SENS_COUNT; i++) {
+        char label[48];
+        snprintf(label, sizeof label, "recipe[%u].filed", i);
+        CHECK_BOOL(s, c->recipe[i].filed, label);
+        snprintf(label, sizeof label, "recipe[%u].invalid", i);
+        CHECK_BOOL(s, c->recipe[i].invalid, label);
+    }
+    for (unsigned i = 0; i < c->n_stop; i++)
+        if (c->stop[i].model >= AGDB_MODEL_COUNT)
+            return agdb_fail(e, "snapshot section 'comm': stop[%u].model is %u, not a model",
+                             i, c->stop[i].model);
+    return 0;
+}
+#endif
+
+#ifdef AGDB_SNAP_SIM_HAS_ENV
+static int check_env(const agdb_env *v, agdb_err *e)
+{
+    const char *s = "env";
+    const agdb_vehicle_params *vp = &v->vehicle.p;
+    const agdb_vehicle_state *vs = &v->vehicle.s;
+    CHECK_BOOL(s, v->loaded, "loaded");
+    CHECK_BOOL(s, v->has_vehicle, "has_vehicle");
+    CHECK_MAX(s, vp->n_configs, AGDB_MAX_CONFIGS, "vehicle.p.n_configs");
+    CHECK_MAX(s, vp->n_jets, AGDB_MAX_JETS, "vehicle.p.n_jets");
+    CHECK_MAX(s, vp->n_tanks, AGDB_MAX_TANKS, "vehicle.p.n_tanks");
+    CHECK_BOOL(s, vp->gravity_gradient, "vehicle.p.gravity_gradient");
+    CHECK_MAX(s, vs->n_ev, AGDB_MAX_EVENTS, "vehicle.s.n_ev");
+    CHECK_MAX(s, vs->config, vp->n_configs > 0 ? vp->n_configs - 1 : 0, "vehicle.s.config");
+    CHECK_BOOL(s, vs->engine_on, "vehicle.s.engine_on");
+    CHECK_BOOL(s, vs->engine_cmd, "vehicle.s.engine_cmd");
+    for (int i = 0; i < vs->n_ev; i++) {
+        const agdb_vehicle_event *x = &vs->ev[i];
+        unsigned lim = x->kind == AGDB_EV_JET || x->kind == AGDB_EV_JET_FAIL ? AGDB_MAX_JETS
+                       : x->kind == AGDB_EV_TRIM                          ? 2
+                       : x->kind == AGDB_EV_CONFIG                        ? AGDB_MAX_CONFIGS
+                                                                          : 256;
+        if (x->kind < AGDB_EV_JET || x->kind > AGDB_EV_JET_FAIL || x->index >= lim)
+            return agdb_fail(e, "snapshot section 'env': vehicle.s.ev[%d]: kind %u, index %u "
+                                "out of range", i, x->kind, x->index);
+    }
+    CHECK_BOOL(s, v->imu.have_prev, "imu.have_prev");
+    CHECK_BOOL(s, v->imu.caged, "imu.caged");
+    CHECK_BOOL(s, v->imu.started, "imu.started");
+    CHECK_BOOL(s, v->act.engine_cmd, "act.engine_cmd");
+    for (unsigned i = 0; i < sizeof v->act.jet_index / sizeof v->act.jet_index[0]; i++)
+        if (v->act.jet_index[i] < -1 || v->act.jet_index[i] >= AGDB_MAX_JETS)
+            return agdb_fail(e, "snapshot section 'env': act.jet_index[%u] is %d, not a jet",
+                             i, v->act.jet_index[i]);
+    CHECK_MAX(s, v->astro.n_items, AGDB_ASTRO_MAX, "astro.n_items");
+    CHECK_MAX(s, v->astro.n_queue, AGDB_ASTRO_QUEUE, "astro.n_queue");
+    for (unsigned i = 0; i < v->astro.n_items; i++) {
+        char label[48];
+        snprintf(label, sizeof label, "astro.item[%u].n_keys", i);
+        CHECK_MAX(s, v->astro.item[i].n_keys, AGDB_ASTRO_KEYS, label);
+        snprintf(label, sizeof label, "astro.item[%u].done", i);
+        CHECK_BOOL(s, v->astro.item[i].done, label);
+    }
+    CHECK_MAX(s, v->truth.n_vars, AGDB_TRUTH_VARS, "truth.n_vars");
+    CHECK_MAX(s, v->con.n, AGDB_CONSTRAINT_MAX, "con.n");
+    CHECK_BOOL(s, v->con.in_gimbal_lock, "con.in_gimbal_lock");
+    CHECK_BOOL(s, v->dsky.restart_latch, "dsky.restart_latch");
+    CHECK_BOOL(s, v->dsky.standby, "dsky.standby");
+    CHECK_BOOL(s, v->dsky.pro_held, "dsky.pro_held");
+    if (!memchr(v->last_error, 0, sizeof v->last_error))
+        return agdb_fail(e, "snapshot section 'env': last_error is not terminated");
+    return 0;
+}
+#endif
+
+static int check_state(const agdb_sim *s, agdb_err *e)
+{
+    if (check_cpu(&s->cpu, e) || check_diag(&s->diag, e))
+        return -1;
+    CHECK_BOOL("powered", s->powered, "powered");
+#ifdef AGDB_SNAP_SIM_HAS_COMM
+    if (check_comm(&s->comm, e))
+        return -1;
+#endif
+#ifdef AGDB_SNAP_SIM_HAS_ENV
+    if (check_env(&s->env, e))
+        return -1;
+#endif
+    return 0;
+}
+
 /* ---- decode ---------------------------------------------------------------- */
 
 /* Validates data and decodes every known section into *scratch (which holds the
@@ -332,6 +554,8 @@ static int decode_into(agdb_sim *scratch, agdb_snap_identity *found, const uint8
         agdb_fail(e, "snapshot section 'identity' missing");
         goto out;
     }
+    if (check_state(scratch, e))
+        goto out;
     rc = 0;
 out:
     free(owned);

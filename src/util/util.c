@@ -37,6 +37,13 @@ int agdb_read_file(const char *path, uint8_t **data, size_t *size, agdb_err *e)
     }
     for (;;) {
         if (n == cap) {
+            if (cap >= AGDB_READ_FILE_MAX) {
+                /* every input agdb reads is far smaller; this is /dev/zero or a mistake */
+                free(buf);
+                fclose(f);
+                return agdb_fail(e, "%s: more than %u MiB: not an agdb input file", path,
+                                 (unsigned)(AGDB_READ_FILE_MAX >> 20));
+            }
             cap *= 2;
             uint8_t *nb = realloc(buf, cap + 1);
             if (!nb) {

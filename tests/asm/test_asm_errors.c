@@ -243,6 +243,16 @@ static void test_includes(void **state)
     rmdir(tmpdir);
 }
 
+/* A device named as an include ($/dev/zero) is refused at its line instead of
+ * being read until memory runs out (found by the Z2 fuzzing). */
+static void test_include_device(void **state)
+{
+    (void)state;
+    agdb_asm_result *r = fails("\t\tSETLOC\t4000\n$/dev/zero\n");
+    expect(r, 0, "bad.agc:2:1: error:", "cannot include /dev/zero: not a regular file");
+    done(r);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -257,6 +267,7 @@ int main(void)
         cmocka_unit_test(test_unknown_opcode),
         cmocka_unit_test(test_operand_kind),
         cmocka_unit_test(test_includes),
+        cmocka_unit_test(test_include_device),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

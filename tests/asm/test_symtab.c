@@ -164,6 +164,65 @@ static void test_save_load(void **state)
     free(r);
 }
 
+/* Writes text (len bytes) to a temporary file and loads it: the rc, message in e. */
+static int load_text(const char *text, size_t len, agdb_err *e)
+{
+    char path[] = "/tmp/agdb-sym-XXXXXX";
+    int fd = mkstemp(path);
+    assert_true(fd >= 0);
+    assert_int_equal(write(fd, text, len), (ssize_t)len);
+    close(fd);
+    agdb_symtab t;
+    memset(e, 0, sizeof *e);
+    int rc = agdb_symtab_load(&t, path, e);
+    if (rc == 0) {
+        /* what a loaded table must survive */
+        uint32_t off;
+        agdb_symtab_nearest(&t, 4137, &off);
+        agdb_symtab_line_of(&t, 4137);
+        agdb_symtab_free(&t);
+    } else {
+        assert_non_null(strstr(e->msg, path)); /* every refusal names the file */
+    }
+    unlink(path);
+    return rc;
+}
+#define LOAD(text, e) load_text(text, sizeof text - 1, e)
+
+/* Regressions found by mutation fuzzing under ASan+UBSan (each input is the
+ * minimal form of what the fuzzer kept). */
+static void test_bad_input(void **state)
+{
+    (void)state;
+    agdb_err e;
+    /* no symbols and no lines: loaded (qsort was handed a NULL table: UB) */
+    assert_int_equal(LOAD("agdb-symbols 1\nend\n", &e), 0);
+    /* numbers that wrapped around: -1 as the file index, 65536 truncated to 0 */
+    assert_int_equal(LOAD("agdb-symbols 1\nF 0 x\nS A fixed F00 2048 2000 -1 1\nend\n", &e), -1);
+    assert_non_null(strstr(e.msg, ":3: bad symbol entry A: file field \"-1\""));
+    assert_int_equal(LOAD("agdb-symbols 1\nF 0 x\nS A fixed F00 2048 2000 65536 1\nend\n", &e), -1);
+    assert_non_null(strstr(e.msg, ":3: bad symbol entry A: file field"));
+    assert_int_equal(LOAD("agdb-symbols 1\nF 0 x\nL 2048 65536 1\nend\n", &e), -1);
+    assert_non_null(strstr(e.msg, ":3: bad line entry: file field"));
+    /* trailing garbage in a number was read as the number */
+    assert_int_equal(LOAD("agdb-symbols 1\nF 0 x\nS A fixed F00 20x48 2000 0 1\nend\n", &e), -1);
+    assert_non_null(strstr(e.msg, "address field \"20x48\""));
+    assert_int_equal(LOAD("agdb-symbols 1\nF 0 x\nS A fixed F00 2048 2q00 0 1\nend\n", &e), -1);
+    assert_non_null(strstr(e.msg, "value field \"2q00\" is not an octal number"));
+    /* a word-kind run past the end of memory */
+    /* (memory is 2048 erasable + 36 x 1024 fixed words = 38912) */
+    assert_int_equal(LOAD("agdb-symbols 1\nW 38912 1 fixed\nend\n", &e), -1);
+    assert_non_null(strstr(e.msg, ":2: bad word-kind entry"));
+    /* a NUL byte: the rest of the file was silently ignored */
+    assert_int_equal(LOAD("agdb-symbols 1\nF 0 x\n\0S A fixed F00 2048 2000 0 1\nend\n", &e), -1);
+    assert_non_null(strstr(e.msg, ":3: not a text file (NUL byte"));
+    /* CRLF line ends are read as LF ones */
+    assert_int_equal(LOAD("agdb-symbols 1\r\nF 0 x\r\nS A fixed F00 2048 2000 0 1\r\nend\r\n", &e), 0);
+    /* and the file index of an F line must be the next one */
+    assert_int_equal(LOAD("agdb-symbols 1\nF 1 x\nend\n", &e), -1);
+    assert_non_null(strstr(e.msg, ":2: bad file entry"));
+}
+
 static void test_assemble_line(void **state)
 {
     (void)state;
@@ -205,6 +264,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_tables),
         cmocka_unit_test(test_save_load),
+        cmocka_unit_test(test_bad_input),
         cmocka_unit_test(test_assemble_line),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -77,6 +77,17 @@ static void test_bad_campaigns_refused_with_line(void **state)
                       "unknown distribution 'poisson'");
     expect_load_error("campaign:\n  name: t\n  scenario: scen.yaml\n  runs: 4\n  seed: 1\n"
                       "  ruins: 3\n", "ruins");
+    /* Found by the Z2 fuzzing: a misspelt unit in a relative dispersion was
+     * reported at the nominal's line in the scenario, not at its own. */
+    expect_load_error("campaign:\n  name: t\n  scenario: scen.yaml\n  runs: 4\n  seed: 1\n"
+                      "  dispersions:\n    vehicle.dps.thrust_full: {normal: {sigma: 400 Nn}}\n",
+                      "bad.yaml:7: field 'campaign.dispersions.vehicle.dps.thrust_full.normal.sigma'"
+                      ": unknown unit 'Nn'");
+    /* a unit of another kind than the nominal's names this file's line too */
+    expect_load_error("campaign:\n  name: t\n  scenario: scen.yaml\n  runs: 4\n  seed: 1\n"
+                      "  dispersions:\n    vehicle.dps.thrust_full: {normal: {sigma: 400 deg}}\n",
+                      "bad.yaml:7: field 'campaign.dispersions.vehicle.dps.thrust_full': the "
+                      "nominal value does not fit the dispersion's unit 'deg'");
 }
 
 static void test_draws_reproducible_and_distributed(void **state)

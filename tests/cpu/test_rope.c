@@ -164,6 +164,70 @@ static void test_bad_inputs(void **s)
     assert_int_equal(agc_rope_write_bin(fixed, 40, "/tmp/x.bin", &e), -1);
 }
 
+/* A deterministic mutation smoke test (fixed seed): a few hundred edits of a
+ * 4-bank .hex and .bin (bit flips, inserted and deleted bytes, truncation)
+ * either load or are refused with a message naming the file; never a crash
+ * (run under ASan+UBSan in CI). The fuzzing behind it found no bug here. */
+static void test_mutation_smoke(void **s)
+{
+    (void)s;
+    size_t cap = 4 * 2048 / 16 * 50 + 200;
+    char *good = malloc(cap), *t = malloc(cap + 64);
+    size_t n = 0;
+    for (unsigned addr = 0; addr < 4 * 2048; addr += 16) {
+        unsigned sum = 16 + (addr >> 8) + (addr & 0xff);
+        n += (size_t)sprintf(good + n, ":10%04X00", addr);
+        for (int i = 0; i < 16; i++) {
+            unsigned b = (addr + (unsigned)i) * 37u & 0xffu;
+            n += (size_t)sprintf(good + n, "%02X", b);
+            sum += b;
+        }
+        n += (size_t)sprintf(good + n, "%02X\r\n", (0x100 - (sum & 0xff)) & 0xff);
+    }
+    n += (size_t)sprintf(good + n, ":00000001FF\n");
+    agdb_err e;
+    agc_rope_info info;
+    assert_int_equal(agc_rope_parse((uint8_t *)good, n, "x.hex", fixed, parity, &info, &e), 0);
+    uint64_t r = 0x2bad5eed;
+    for (int k = 0; k < 300; k++) {
+        memcpy(t, good, n);
+        size_t len = n;
+        for (int m = 0; m < 2; m++) {
+            r ^= r << 13;
+            r ^= r >> 7;
+            r ^= r << 17;
+            size_t at = (size_t)(r % len);
+            switch ((r >> 40) % 4) {
+            case 0: t[at] ^= (char)(1u << ((r >> 20) % 8)); break;
+            case 1: memmove(t + at + 1, t + at, len - at); t[at] = (char)(r >> 24); len++; break;
+            case 2: memmove(t + at, t + at + 1, len - at - 1); len--; break;
+            default: len = at; break;
+            }
+        }
+        memset(&e, 0, sizeof e);
+        int rc = agc_rope_parse((uint8_t *)t, len, "x.hex", fixed, parity, &info, &e);
+        if (rc != 0 && (rc != -1 || strncmp(e.msg, "x.hex", 5) != 0))
+            fail_msg("case %d: rc %d, message '%s'", k, rc, e.msg);
+    }
+    free(good);
+    free(t);
+    /* .bin: only the size can be wrong; every size near the bank boundaries */
+    static uint8_t bin[5 * 2048 + 2];
+    for (size_t i = 0; i < sizeof bin; i++)
+        bin[i] = (uint8_t)(i * 151u); /* binary: zero and high bytes, not text */
+    int loaded = 0;
+    for (size_t b = 0; b <= 5; b++)
+        for (size_t len = b * 2048 < 2 ? 0 : b * 2048 - 2; len <= b * 2048 + 2; len++) {
+            memset(&e, 0, sizeof e);
+            int rc = agc_rope_parse(bin, len, "y.bin", fixed, parity, &info, &e);
+            bool whole = len && len % 2048 == 0 && len >= 4 * 2048;
+            loaded += rc == 0;
+            if (rc != (whole ? 0 : -1) || (rc && strncmp(e.msg, "y.bin", 5) != 0))
+                fail_msg("%zu bytes: rc %d, message '%s'", len, rc, e.msg);
+        }
+    assert_int_equal(loaded, 2); /* 4 and 5 banks */
+}
+
 static void test_hex_word_layout(void **s)
 {
     (void)s;
@@ -218,6 +282,7 @@ int main(void)
         cmocka_unit_test(test_bin_roundtrip),
         cmocka_unit_test(test_bad_checksum_warning),
         cmocka_unit_test(test_bad_inputs),
+        cmocka_unit_test(test_mutation_smoke),
         cmocka_unit_test(test_hex_word_layout),
         cmocka_unit_test(test_reference_hex_if_present),
     };

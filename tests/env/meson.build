@@ -22,3 +22,9 @@ if is_variable('agdb_env_dep')
       include_directories : env_test_inc, dependencies : [agdb_env_dep, cmocka_dep]),
     env : test_env, suite : 'unit', timeout : 60)
 endif
+# Bad pad-load files (agdb/padload.h): messages, nothing loaded, mutation smoke.
+if is_variable('agdb_env_dep')
+  test('env_padload_bad', executable('test_padload_bad', 'test_padload_bad.c',
+      dependencies : [agdb_env_dep, cmocka_dep]),
+    env : test_env, suite : 'unit', timeout : 60)
+endif

@@ -130,6 +130,30 @@ static void test_units(void **state)
     agdb_cfg_free(c);
 }
 
+static void test_numbers_finite(void **state)
+{
+    (void)state;
+    /* NaN and infinity are no physical quantity: every spelling is refused,
+     * as is a value that overflows when converted to the wanted unit */
+    agdb_cfg *c;
+    agdb_err e;
+    const char *text = "a: inf\nb: -inf\nc: nan\nd: 1e309\ne: 1e308 ft\nf: 1e300 ft\n";
+    assert_int_equal(agdb_cfg_load_string(&c, "inf.yaml", text, &e), 0);
+    agdb_cfg_node *r = agdb_cfg_root(c);
+    double v;
+    const char *bad[] = { "a", "b", "c", "d" };
+    for (unsigned i = 0; i < 4; i++) {
+        assert_int_equal(agdb_cfg_number(r, bad[i], "m", &v, &e), -1);
+        expect_message(&e, "is not a (finite) number");
+    }
+    assert_int_equal(agdb_cfg_number(r, "e", "m", &v, &e), 0);     /* 3.048e307 m */
+    assert_int_equal(agdb_cfg_number(r, "f", "mm", &v, &e), 0);
+    assert_int_equal(agdb_cfg_number(r, "e", "mm", &v, &e), -1);   /* 3.048e310 mm */
+    expect_message(&e, "inf.yaml:5: field 'e':");
+    expect_message(&e, "out of range");
+    agdb_cfg_free(c);
+}
+
 static void test_tables_and_arrays(void **state)
 {
     (void)state;
@@ -290,6 +314,46 @@ static void test_yaml_syntax_and_duplicates(void **state)
     expect_message(&e, "d.yaml:3: key 'a' given twice (first at line 1)");
 }
 
+/* Aliases of aliases ("billion laughs": 9^8 values from 8 lines) are refused
+ * quickly with the line, instead of being expanded for minutes (found by the
+ * Z2 fuzzing). An alias loop is refused by the nesting limit. */
+static void test_alias_expansion_limit(void **state)
+{
+    (void)state;
+    agdb_cfg *c = NULL;
+    agdb_err e;
+    const char *laughs = "a: &a [x, x, x, x, x, x, x, x, x]\n"
+                         "b: &b [*a, *a, *a, *a, *a, *a, *a, *a, *a]\n"
+                         "c: &c [*b, *b, *b, *b, *b, *b, *b, *b, *b]\n"
+                         "d: &d [*c, *c, *c, *c, *c, *c, *c, *c, *c]\n"
+                         "e: &e [*d, *d, *d, *d, *d, *d, *d, *d, *d]\n"
+                         "f: &f [*e, *e, *e, *e, *e, *e, *e, *e, *e]\n"
+                         "g: &g [*f, *f, *f, *f, *f, *f, *f, *f, *f]\n"
+                         "h: [*g, *g, *g, *g, *g, *g, *g, *g, *g]\n";
+    assert_int_equal(agdb_cfg_load_string(&c, "laughs.yaml", laughs, &e), -1);
+    assert_null(c);
+    expect_message(&e, "laughs.yaml:");
+    expect_message(&e, "more than 200000 values");
+    assert_int_equal(agdb_cfg_load_string(&c, "loop.yaml", "x: &x {y: *x}\n", &e), -1);
+    expect_message(&e, "loop.yaml:");
+    /* a device as an include is refused, not read until memory runs out */
+    assert_int_equal(agdb_cfg_load_string(&c, "dev.yaml", "include: /dev/zero\na: 1\n", &e), -1);
+    expect_message(&e, "/dev/zero: not a regular file");
+    /* 40000 unclosed '{' (seconds in libyaml's scanner) are refused at once
+     * by the nesting limit, at their line */
+    size_t n = 40000;
+    char *deep = malloc(n + 16);
+    memcpy(deep, "a: 1\nb: ", 8);
+    memset(deep + 8, '{', n);
+    deep[8 + n] = 0;
+    assert_int_equal(agdb_cfg_load_string(&c, "deep.yaml", deep, &e), -1);
+    free(deep);
+    expect_message(&e, "deep.yaml:2: nesting too deep");
+    /* a few aliases are fine */
+    assert_int_equal(agdb_cfg_load_string(&c, "ok.yaml", "a: &a [1, 2]\nb: *a\n", &e), 0);
+    agdb_cfg_free(c);
+}
+
 /* include: and overlays, with the overlay's position in messages */
 static void test_include_overlay(void **state)
 {
@@ -340,6 +404,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_units),
+        cmocka_unit_test(test_numbers_finite),
         cmocka_unit_test(test_tables_and_arrays),
         cmocka_unit_test(test_data_files),
         cmocka_unit_test(test_missing_field),
@@ -349,6 +414,7 @@ int main(void)
         cmocka_unit_test(test_unknown_key),
         cmocka_unit_test(test_yaml_syntax_and_duplicates),
         cmocka_unit_test(test_include_overlay),
+        cmocka_unit_test(test_alias_expansion_limit),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -11,6 +11,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "agdb/downlink.h"
 #include "agdb/plot.h"
 #include "agdb/recording.h"
 
@@ -102,6 +103,97 @@ static void test_bad_recordings(void **state)
     expect_error("hdr.csv", "t[s],A\n1,0\n", "header 'A' is not NAME[UNIT]");
 }
 
+/* Regressions found by mutation fuzzing (ASan+UBSan): inputs that were read
+ * wrongly without a word, or messages that named the wrong cause. */
+static void test_fuzz_regressions(void **state)
+{
+    (void)state;
+    /* a NUL byte: "1<NUL>x" was read as 1 */
+    {
+        static const char text[] = "t[s],A[m]\n1,2\n2,3\0x\n";
+        char path[512];
+        snprintf(path, sizeof path, "%s/nul.csv", tmpdir);
+        FILE *f = fopen(path, "wb");
+        assert_non_null(f);
+        fwrite(text, 1, sizeof text - 1, f);
+        fclose(f);
+        agdb_recording r;
+        agdb_err e = {{0}};
+        assert_int_equal(agdb_recording_load(&r, path, &e), -1);
+        if (!strstr(e.msg, "nul.csv:3: not a text file (NUL byte"))
+            fail_msg("message '%s'", e.msg);
+    }
+    /* a field longer than the reader's buffer was cut short and read as another number:
+     * 0.000...0001 (300 characters) became 0 */
+    char text[600] = "t[s],A[m]\n1,0.";
+    size_t n = strlen(text);
+    memset(text + n, '0', 300);
+    strcpy(text + n + 300, "1\n");
+    expect_error("long.csv", text, ":2: field value is 303 characters long");
+    /* a time that overflows in seconds was reported as out of order */
+    expect_error("big.csv", "t[h],A[m]\n1,0\n1e307,0\n", ":3: column 't': the time is too large");
+    /* quantum lines that cannot be read were ignored; NaN and negative steps taken */
+    expect_error("qnan.csv", "# quantum A nan\nt[s],A[m]\n1,0\n", ":1: '# quantum A nan'");
+    expect_error("qneg.csv", "t[s],A[m]\n# quantum A -1\n1,0\n", ":2: '# quantum A -1'");
+    expect_error("qword.csv", "# quantum A abc\nt[s],A[m]\n1,0\n", ":1: '# quantum A abc'");
+    expect_error("qcol.csv", "# quantum B 1\nt[s],A[m]\n1,0\n", ":1: '# quantum B': no such column");
+    /* a header of tens of thousands of columns took minutes (every column is
+     * checked against all earlier ones): more than 1024 are refused */
+    size_t cap = 16 + 1025 * 12;
+    char *wide = malloc(cap);
+    size_t len = (size_t)snprintf(wide, cap, "t[s]");
+    for (int c = 0; c < 1025; c++)
+        len += (size_t)snprintf(wide + len, cap - len, ",c%d[m]", c);
+    snprintf(wide + len, cap - len, "\n1,0\n");
+    expect_error("wide.csv", wide, ":1: more than 1024 value columns");
+    free(wide);
+}
+
+/* A downlink definition agdb would decode into a recording it then cannot
+ * read back (lost data): refused at load, naming the field. */
+static void expect_dl_error(const char *name, const char *fields, const char *needle)
+{
+    char text[1024];
+    snprintf(text, sizeof text, "downlink:\n  name: t\n  words: 4\n  sync: 1\n  time: T\n"
+                                "  fields:\n    - {name: T, word: 0, type: clock, unit: s}\n%s",
+             fields);
+    const char *p = write_tmp(name, text);
+    agdb_downlink_def *d = malloc(sizeof *d);
+    agdb_err e = {{0}};
+    assert_int_equal(agdb_downlink_load(d, p, &e), -1);
+    if (!strstr(e.msg, needle) || !strstr(e.msg, name))
+        fail_msg("message '%s' lacks '%s'", e.msg, needle);
+    free(d);
+}
+
+static void test_downlink_definitions_that_lose_data(void **state)
+{
+    (void)state;
+    /* infinite scale (the config reader took "-inf"): rows of -inf, which the
+     * recording reader refuses; refused here or by the config reader, naming scale */
+    expect_dl_error("inf.yaml", "    - {name: A, word: 2, type: int, unit: m, scale: -inf}\n",
+                    "scale");
+    expect_dl_error("huge.yaml", "    - {name: A, word: 2, type: int, unit: m, scale: 1e300}\n",
+                    "magnitude at most 1e30");
+    /* only the time field: a recording with no value column */
+    expect_dl_error("none.yaml", "", "at least one field besides the time field");
+    /* names that break the "NAME[UNIT]" CSV header */
+    expect_dl_error("comma.yaml", "    - {name: 'A,B', word: 2, type: int, unit: m}\n",
+                    "field name 'A,B'");
+    expect_dl_error("bracket.yaml", "    - {name: 'A[1]', word: 2, type: int, unit: m}\n",
+                    "field name 'A[1]'");
+    /* and the good form of the same loads */
+    const char *p = write_tmp("good.yaml", "downlink:\n  name: t\n  words: 4\n  sync: 1\n"
+                                           "  time: T\n  fields:\n"
+                                           "    - {name: T, word: 0, type: clock, unit: s}\n"
+                                           "    - {name: A, word: 2, type: int, unit: m}\n");
+    agdb_downlink_def *d = malloc(sizeof *d);
+    agdb_err e = {{0}};
+    if (agdb_downlink_load(d, p, &e) != 0)
+        fail_msg("%s", e.msg);
+    free(d);
+}
+
 static void test_units(void **state)
 {
     (void)state;
@@ -171,6 +263,8 @@ int main(void)
         cmocka_unit_test(test_round_trip_with_gaps_and_quanta),
         cmocka_unit_test(test_plain_csv_with_time_in_centiseconds),
         cmocka_unit_test(test_bad_recordings),
+        cmocka_unit_test(test_fuzz_regressions),
+        cmocka_unit_test(test_downlink_definitions_that_lose_data),
         cmocka_unit_test(test_units),
         cmocka_unit_test(test_plot_writes_png_of_requested_size),
     };

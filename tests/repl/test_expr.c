@@ -269,9 +269,45 @@ static void test_ones_complement(void **state)
     assert_int_equal(agdb_word_from_signed(5), 5);
 }
 
+/* Found by the Z2 fuzzing: 64-bit overflow wraps instead of being undefined,
+ * and deep nesting is an error at its column instead of a stack overflow. */
+static void test_overflow_and_depth(void **state)
+{
+    (void)state;
+    assert_true(ev("0d9223372036854775807 + 1").i == INT64_MIN);
+    assert_true(ev("0d9223372036854775807 * 2").i == -2);
+    assert_true(ev("-(0d9223372036854775807 + 1)").i == INT64_MIN);
+    assert_true(ev("(0d9223372036854775807 + 1) / -1").i == INT64_MIN);
+    assert_int_equal(ev("(0d9223372036854775807 + 1) % -1").i, 0);
+    assert_true(ev("(-0d9223372036854775807 - 1) - 1").i == INT64_MAX);
+    char msg[1024];
+    size_t n = 100000;
+    char *deep = malloc(2 * n + 2);
+    memset(deep, '(', n);
+    deep[n] = '1';
+    memset(deep + n + 1, ')', n);
+    deep[2 * n + 1] = 0;
+    assert_int_equal(ev_fail(deep, msg, sizeof msg), 257); /* the 257th '(' */
+    assert_non_null(strstr(msg, "nested too deeply"));
+    memset(deep, '-', n);
+    deep[n] = '1';
+    deep[n + 1] = 0;
+    assert_int_equal(ev_fail(deep, msg, sizeof msg), 257);
+    assert_non_null(strstr(msg, "nested too deeply"));
+    free(deep);
+    /* 255 levels are still fine */
+    char ok[600];
+    memset(ok, '(', 255);
+    ok[255] = '7';
+    memset(ok + 256, ')', 255);
+    ok[511] = 0;
+    assert_int_equal(ev(ok).i, 7);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_overflow_and_depth),
         cmocka_unit_test(test_numbers), cmocka_unit_test(test_operators),
         cmocka_unit_test(test_names), cmocka_unit_test(test_assign),
         cmocka_unit_test(test_errors), cmocka_unit_test(test_locations),

@@ -363,6 +363,94 @@ static void test_missing_and_unknown_sections(void **state)
     agdb_snap_buf_free(&b);
 }
 
+/* ---- well-framed files whose state no simulation can hold ------------------ */
+
+/* The data of section `name` in an uncompressed file, or NULL. */
+static uint8_t *section_data(uint8_t *d, size_t size, const char *name, size_t *len)
+{
+    size_t off = 56;
+    while (off + 48 <= size) {
+        uint64_t sz = get64(d + off + 24);
+        if (strncmp((const char *)d + off, name, 16) == 0) {
+            *len = sz;
+            return d + off + 48;
+        }
+        off += 48 + ((sz + 15) & ~(uint64_t)15);
+    }
+    return NULL;
+}
+
+/* Writes `size` bytes of v at byte `at` of section `name`, then fixes every
+ * checksum: only the content check can refuse the file. */
+static void poke_section(agdb_snap_buf *b, const char *name, size_t at, const void *v,
+                         size_t size)
+{
+    size_t len = 0;
+    uint8_t *data = section_data(b->data, b->size, name, &len);
+    assert_non_null(data);
+    assert_true(at + size <= len);
+    memcpy(data + at, v, size);
+    put64(data - 48 + 32, agdb_snap_checksum(data, len));
+    refresh(b->data, b->size);
+}
+
+/* Found by mutation fuzzing (checksums repaired after each mutation): these
+ * loaded, and the first instruction or environment update after the restore
+ * then indexed outside the sim or loaded an invalid bool (UBSan). */
+static void test_bad_content(void **state)
+{
+    unsigned u = 1000;
+    agdb_snap_buf b = good_file(AGDB_SNAP_UNCOMPRESSED);
+    poke_section(&b, "cpu", offsetof(agc_cpu, n_events), &u, sizeof u);
+    expect_refused(b.data, b.size, "section 'cpu': n_events is 1000, outside 0..64");
+    agdb_snap_buf_free(&b);
+
+    uint8_t two = 2;
+    b = good_file(AGDB_SNAP_UNCOMPRESSED);
+    poke_section(&b, "powered", 0, &two, 1);
+    expect_refused(b.data, b.size, "'powered': powered is 2, not a boolean");
+    agdb_snap_buf_free(&b);
+
+    b = good_file(AGDB_SNAP_UNCOMPRESSED);
+    poke_section(&b, "cpu", offsetof(agc_cpu, inhibit), &two, 1);
+    expect_refused(b.data, b.size, "section 'cpu': inhibit is 2");
+    agdb_snap_buf_free(&b);
+
+    /* a bank base that does not follow from EB (bits 9-11: E3 at 01400 is phys 03400) */
+    int32_t base = 0x7fffff;
+    b = good_file(AGDB_SNAP_UNCOMPRESSED);
+    poke_section(&b, "cpu", offsetof(agc_cpu, page_base) + 3 * sizeof base, &base, sizeof base);
+    expect_refused(b.data, b.size, "section 'cpu': page_base[3]");
+    agdb_snap_buf_free(&b);
+
+    uint16_t z = 0100000; /* a 16th bit: a store into Z keeps 15 (agc_oc) */
+    b = good_file(AGDB_SNAP_UNCOMPRESSED);
+    poke_section(&b, "cpu", offsetof(agc_cpu, z), &z, sizeof z);
+    expect_refused(b.data, b.size, "section 'cpu': Z is 32768, outside 0..32767");
+    agdb_snap_buf_free(&b);
+
+    u = AGDB_MAX_POINTS + 1;
+    b = good_file(AGDB_SNAP_UNCOMPRESSED);
+    poke_section(&b, "diag", offsetof(agdb_diag, n_points), &u, sizeof u);
+    expect_refused(b.data, b.size, "section 'diag': n_points");
+    agdb_snap_buf_free(&b);
+#ifdef AGDB_SNAP_SIM_HAS_COMM
+    u = AGDB_CMD_MAX + 1;
+    b = good_file(AGDB_SNAP_UNCOMPRESSED);
+    poke_section(&b, "comm", offsetof(agdb_comm, n_cmd), &u, sizeof u);
+    expect_refused(b.data, b.size, "section 'comm': n_cmd");
+    agdb_snap_buf_free(&b);
+#endif
+#ifdef AGDB_SNAP_SIM_HAS_ENV
+    int n = -1;
+    b = good_file(AGDB_SNAP_UNCOMPRESSED);
+    poke_section(&b, "env", offsetof(agdb_env, vehicle) + offsetof(agdb_vehicle, s) +
+                                offsetof(agdb_vehicle_state, n_ev), &n, sizeof n);
+    expect_refused(b.data, b.size, "section 'env': vehicle.s.n_ev is -1");
+    agdb_snap_buf_free(&b);
+#endif
+}
+
 static void test_atomic_save_keeps_old_file(void **state)
 {
     agdb_sim *a = fake_sim(1);
@@ -405,6 +493,7 @@ int main(void)
         cmocka_unit_test(test_wrong_version),
         cmocka_unit_test(test_foreign),
         cmocka_unit_test(test_missing_and_unknown_sections),
+        cmocka_unit_test(test_bad_content),
         cmocka_unit_test(test_atomic_save_keeps_old_file),
     };
     return cmocka_run_group_tests(tests, setup, teardown);

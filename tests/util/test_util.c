@@ -64,6 +64,21 @@ static void test_read_missing_file_names_path(void **state)
     assert_non_null(strstr(e.msg, "/nonexistent/agdb/x.bin"));
 }
 
+static void test_read_endless_device_refused(void **state)
+{
+    (void)state;
+    /* /dev/zero never ends: refused once past the size limit, not read until
+     * memory runs out (found by fuzzing: "include: /dev/zero" in a YAML file) */
+    agdb_err e;
+    uint8_t *data = (uint8_t *)"untouched";
+    size_t size = 7;
+    assert_int_equal(agdb_read_file("/dev/zero", &data, &size, &e), -1);
+    assert_null(data);
+    assert_int_equal(size, 0);
+    assert_non_null(strstr(e.msg, "/dev/zero"));
+    assert_non_null(strstr(e.msg, "256 MiB"));
+}
+
 static void test_fnv1a_known_values(void **state)
 {
     (void)state;
@@ -104,6 +119,7 @@ int main(void)
         cmocka_unit_test(test_atomic_write_replaces_whole_file),
         cmocka_unit_test(test_atomic_abort_keeps_old_file),
         cmocka_unit_test(test_read_missing_file_names_path),
+        cmocka_unit_test(test_read_endless_device_refused),
         cmocka_unit_test(test_fnv1a_known_values),
         cmocka_unit_test(test_rng_streams_reproducible_and_independent),
     };
